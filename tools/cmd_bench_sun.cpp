@@ -1,5 +1,7 @@
-// `morgana bench sun --width W --height H [--frames N] [--profile P]`: GPU time of the sky pass and the sun pass
-// (median over N frames after a warm-up) for a sun touching the horizon in a 50 deg view, JSON on stdout.
+// `morgana bench sun --width W --height H [--frames N] [--profile P] [--fov-deg F] [--per-pixel-sky]`: GPU time of
+// the sky pass and the sun pass (median over N frames after a warm-up) for a sun touching the horizon, looking at
+// it 2 deg up, JSON on stdout. lavapipe's per-pass timestamps are not reliable (its rasteriser threads run behind
+// the command stream); the sum, first to last timestamp, is.
 #include <algorithm>
 #include <iostream>
 #include <map>
@@ -23,12 +25,15 @@ struct Options {
   int frames = 30;
   std::string profile = "thesis-inferior";
   double elevation_deg = -0.2;
+  double fov_deg = 50.0;
+  bool per_pixel_sky = false;
 };
 
 void run(const Options& o) {
   require_range("--width", o.width, 16, 8192);
   require_range("--height", o.height, 16, 8192);
   require_range("--frames", o.frames, 1, 10000);
+  require_range("--fov-deg", o.fov_deg, 0.1, 120.0);
   auto ctx = Context::create({});
   const atmosphere::Profile profile = atmosphere::load_profile(o.profile);
   atmosphere::TableSettings settings;
@@ -45,12 +50,14 @@ void run(const Options& o) {
     camera.position = {0.0, 0.0, settings.observer_height_m};
     camera.yaw = glm::radians(270.0);
     camera.pitch = glm::radians(2.0);
-    camera.fov_y = glm::radians(50.0);
+    camera.fov_y = glm::radians(o.fov_deg);
     camera.aspect = double(o.width) / o.height;
     camera.height_px = o.height;
     GpuTimer timer(*ctx);
+    sun::SunFrame frame{camera.gpu(), elevation, glm::radians(270.0), 3.0};
+    frame.per_pixel_sky = o.per_pixel_sky;
     for (int f = 0; f < 3 + o.frames; ++f) {
-      renderer.render(pass, {camera.gpu(), elevation, glm::radians(270.0), 3.0}, &timer, false);
+      renderer.render(pass, frame, &timer, false);
       if (f < 3) continue;
       for (const PassTime& t : timer.results()) times[t.name].push_back(t.ms);
     }
@@ -63,6 +70,8 @@ void run(const Options& o) {
   j["frames"] = o.frames;
   j["profile"] = o.profile;
   j["sun_elevation_deg"] = o.elevation_deg;
+  j["fov_deg"] = o.fov_deg;
+  j["sky"] = o.per_pixel_sky ? "per pixel" : "dome";
   j["sky_pass_median_ms"] = median(times["sun.sky"]);
   j["sun_pass_median_ms"] = median(times["sun.disc"]);
   j["sky_plus_sun_median_ms"] = median(times["frame"]);
@@ -78,6 +87,8 @@ void setup(CLI::App& root) {
   cmd->add_option("--frames", o->frames, "timed frames (after 3 warm-up frames)")->capture_default_str();
   cmd->add_option("--profile", o->profile, "built-in profile or profile JSON file")->capture_default_str();
   cmd->add_option("--elevation-deg", o->elevation_deg, "true sun elevation")->capture_default_str();
+  cmd->add_option("--fov-deg", o->fov_deg, "vertical field of view [0.1, 120]")->capture_default_str();
+  cmd->add_flag("--per-pixel-sky", o->per_pixel_sky, "sample the sky texture per pixel instead of the dome");
   cmd->callback([o] { run(*o); });
 }
 

@@ -49,7 +49,7 @@ vec3 sun_band_radiance(IN(SunBandGpu) band, IN(vec4) ray, real view_azimuth, IN(
 }
 
 #ifdef MORGANA_GLSL_PRELUDE
-// What the host uploads (std140; host mirror: modules/sun/src/gpu_layout.hpp).
+// What the host uploads (vec4s only: std140 and std430 agree; host mirror: modules/sun/src/gpu_layout.hpp).
 struct SunTableGpu {
   vec4 axis_start;        // RefractionAxis of the table texture (refraction_table.glsl)
   vec4 axis_step;
@@ -59,10 +59,12 @@ struct SunTableGpu {
   SunBandGpu bands[SUN_MAX_BANDS];
 };
 
-// A shader that wants the sun's image (the sun pass, the ocean's glitter) defines SUN_TABLE_UBO_BINDING and
-// SUN_TABLE_TEXTURE_BINDING (set 0), binds SunPass::table_descriptors() there, and calls sun_image_radiance().
-#if defined(SUN_TABLE_UBO_BINDING) && defined(SUN_TABLE_TEXTURE_BINDING)
-layout(std140, set = 0, binding = SUN_TABLE_UBO_BINDING) uniform SunTableBlock { SunTableGpu sun_table; };
+// A shader that wants the sun's image defines SUN_TABLE_BUFFER_BINDING and SUN_TABLE_TEXTURE_BINDING (set 0),
+// binds SunPass::table_buffer() and table_texture() there, and calls sun_image_radiance(). A storage buffer, not a
+// uniform block: lavapipe inlines uniforms that bound loops (the band count) and re-optimises the shader at every
+// draw (measured: ~2 ms per draw at any size).
+#if defined(SUN_TABLE_BUFFER_BINDING) && defined(SUN_TABLE_TEXTURE_BINDING)
+layout(std430, set = 0, binding = SUN_TABLE_BUFFER_BINDING) readonly buffer SunTableBlock { SunTableGpu sun_table; };
 layout(set = 0, binding = SUN_TABLE_TEXTURE_BINDING) uniform sampler2D sun_refraction_table;
 
 // The table lookup of refraction_table.glsl for band slot i: two texelFetch and the status-aware blend below the

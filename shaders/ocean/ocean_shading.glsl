@@ -17,7 +17,7 @@ vec3 ocean_shade(vec2 sea_xy, vec3 view_in, vec2 geometry, float foam, vec2 sea_
 
   vec2 slope_wind = vec2(0.0), choppy = vec2(0.0);
   vec2 sigma_sq = surface.unresolved.xy;
-  int cascades = int(surface.unresolved.w);
+  int cascades = ocean_cascade_count();
   for (int c = 0; c < cascades; ++c) {
     float w_along = cascade_weight(c, footprint_along), w_across = cascade_weight(c, footprint_across);
     vec4 s = textureLod(ocean_field, vec3(sea_xy / surface.patch_m[c], float(2 * c + 1)), 0.0);

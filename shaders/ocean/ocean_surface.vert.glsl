@@ -49,7 +49,7 @@ void main() {
   vec4 slope = vec4(0.0);
   float choppy_xy = 0.0;
   float filtered_variance = surface.unresolved.x + surface.unresolved.y;
-  int cascades = int(surface.unresolved.w);
+  int cascades = ocean_cascade_count();
   for (int c = 0; c < cascades; ++c) {
     float w = cascade_weight(c, cell);
     vec3 coord = vec3(sea_xy / surface.patch_m[c], float(2 * c));

@@ -20,7 +20,7 @@ struct OceanSurfaceUniforms {
   vec4 axis_first_texel;
   vec4 axis_end;          // x: end (rad), y: last texel
   vec4 bennett;           // pressure (hPa), temperature (degC), refraction scale, air-mass scale of the row
-  vec4 unresolved;        // xy: slope variance beyond the cascades (wind frame); z: variance floor; w: cascades
+  vec4 unresolved;        // xy: slope variance beyond the cascades (wind frame); z: variance floor; w: unused
   vec4 patch_m;           // per cascade (up to 4)
   vec4 wavelength_m;      // per cascade: representative wavelength for the filters (eqs. 3.8, 3.10)
   vec4 resolved_along;    // per cascade: resolved slope variance along the wind
@@ -29,6 +29,10 @@ struct OceanSurfaceUniforms {
 
 layout(std140, set = 0, binding = 0) uniform SurfaceBlock { OceanSurfaceUniforms surface; };
 layout(set = 0, binding = 1) uniform sampler2DArray ocean_field;
+
+// Two layers per cascade. Taken from the texture, not from the uniform block: lavapipe inlines uniforms that bound
+// loops and re-optimises the shader at every draw (measured: ~2 ms per draw for the sun pass's band loop).
+int ocean_cascade_count() { return textureSize(ocean_field, 0).z / 2; }
 layout(set = 0, binding = 2) uniform sampler2D sky_texture;
 layout(set = 0, binding = 3) uniform sampler2D refraction_table;
 

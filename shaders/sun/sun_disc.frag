@@ -8,11 +8,11 @@
 #include "common/hosek_wilkie_sun.glsl"
 #include "common/refraction_table.glsl"
 #include "common/camera.glsl"
-#define SUN_TABLE_UBO_BINDING 0
+#define SUN_TABLE_BUFFER_BINDING 0
 #define SUN_TABLE_TEXTURE_BINDING 1
 #include "common/sun_image.glsl"
 
-// 80 bytes; host mirror: modules/sun/src/gpu_layout.hpp (DiscPush).
+// 96 bytes with the quad (sun_disc.vert); host mirror: modules/sun/src/gpu_layout.hpp (DiscPush).
 layout(push_constant) uniform DiscPush {
   CameraGpu camera;  // position.w: pixel angular size (rad)
   vec4 sun;          // true altitude, azimuth, angular radius (rad), unused

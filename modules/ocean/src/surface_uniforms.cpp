@@ -93,8 +93,7 @@ SurfaceSetup surface_setup(const OceanWavesOutputs& waves, const atmosphere::Ref
   u.bennett = glm::vec4(float(table.observer_pressure_hpa), float(table.observer_temperature_c),
                         float(table.bennett_scale[row]), float(table.air_mass_scale[row]));
   u.unresolved = glm::vec4(float(std::max(waves.unresolved_slope_variance_wind.x, 0.0)),
-                           float(std::max(waves.unresolved_slope_variance_wind.y, 0.0)), float(kVarianceFloor),
-                           float(waves.cascade_count));
+                           float(std::max(waves.unresolved_slope_variance_wind.y, 0.0)), float(kVarianceFloor), 0.0f);
   for (std::uint32_t c = 0; c < waves.cascade_count; ++c) {
     const Cascade& cascade = waves.cascades[c];
     // Filter on the shortest wave the cascade holds (its band's top, at most its Nyquist wave number): none of

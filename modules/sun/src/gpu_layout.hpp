@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <glm/vec4.hpp>
+#include <glm/ext/vector_int4.hpp>
 #include <vector>
 
 #include "morgana/atmosphere/refraction_table.hpp"
@@ -23,22 +24,26 @@ struct SunTableStd140 {
 };
 static_assert(sizeof(SunTableStd140) == 80 + 64 * kMaxBands);
 
-// The sky pass's screen grid (sun_sky_grid.vert): ~2.6k triangles, and the highest view elevation it serves.
-inline constexpr uint32_t kSkyGridColumns = 48, kSkyGridRows = 27;
-inline constexpr double kSkyGridMaxElevationDeg = 75.0;
-
 struct SkyPush {
   CameraGpu camera;
   glm::vec4 sun_direction;  // xy: unit horizontal vector towards the sun
-  glm::vec4 sea;  // x: sin(sea horizon of the green band); y, z: grid columns and rows
+  glm::vec4 sea;  // x: sin(sea horizon of the green band)
 };
 static_assert(sizeof(SkyPush) == 96);
 
+struct SkyDomePush {
+  CameraGpu camera;
+  glm::vec4 sun;     // xy: unit horizontal vector towards the sun; z: sea horizon (rad); w: its sine
+  glm::ivec4 cells;  // DomeCells: first column, column count, first row
+};
+static_assert(sizeof(SkyDomePush) == 96);
+
 struct DiscPush {
   CameraGpu camera;
-  glm::vec4 sun;  // true altitude, azimuth, angular radius
+  glm::vec4 sun;   // true altitude, azimuth, angular radius
+  glm::vec4 rect;  // u0, v0, u1, v1: the quad sun_disc.vert draws
 };
-static_assert(sizeof(DiscPush) == 80);
+static_assert(sizeof(DiscPush) == 96);
 
 // One band's record, for the shader's float block or the CPU reference's double struct (same member names).
 template <class Band>

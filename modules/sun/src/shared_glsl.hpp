@@ -13,6 +13,7 @@ namespace {
 #include "common/hosek_wilkie_sun.glsl"
 #include "common/refraction_table.glsl"
 #include "common/sky_texture.glsl"
+#include "common/sky_dome.glsl"
 #include "common/sun_sky_lookup.glsl"
 #include "common/sun_image.glsl"
 }  // namespace

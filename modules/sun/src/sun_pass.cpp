@@ -7,12 +7,15 @@
 #include "morgana/engine/context.hpp"
 #include "morgana/engine/executor.hpp"
 #include "morgana/engine/vk_check.hpp"
+#include "morgana/sky/sky_texture.hpp"
 #include "morgana/sky/solar.hpp"
 #include "morgana/spirv/fullscreen_vert.h"
 #include "morgana/spirv/sun_disc_frag.h"
+#include "morgana/spirv/sun_disc_vert.h"
 #include "morgana/spirv/sun_sky_frag.h"
-#include "morgana/spirv/sun_sky_grid_frag.h"
-#include "morgana/spirv/sun_sky_grid_vert.h"
+#include "morgana/spirv/sun_sky_dome_frag.h"
+#include "morgana/spirv/sun_sky_dome_vert.h"
+#include "morgana/sun/sky_dome.hpp"
 
 namespace morgana::sun {
 namespace {
@@ -38,19 +41,20 @@ SunPass::SunPass(Context& ctx) : ctx_(ctx) {
   sky.push_constant_bytes = sizeof(SkyPush);
   sky.color_format = kHdr;
   sky_pipeline_ = create_graphics_pipeline(ctx, sky);
-  GraphicsPipelineInfo grid = sky;
-  grid.vertex = spirv(morgana_spirv_sun_sky_grid_vert);
-  grid.fragment = spirv(morgana_spirv_sun_sky_grid_frag);
-  sky_grid_pipeline_ = create_graphics_pipeline(ctx, grid);
-  const VkDescriptorType disc_bindings[] = {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER};
+  GraphicsPipelineInfo dome = sky;
+  dome.vertex = spirv(morgana_spirv_sun_sky_dome_vert);
+  dome.fragment = spirv(morgana_spirv_sun_sky_dome_frag);
+  sky_dome_pipeline_ = create_graphics_pipeline(ctx, dome);
+  const VkDescriptorType disc_bindings[] = {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER};
   GraphicsPipelineInfo disc = sky;
+  disc.vertex = spirv(morgana_spirv_sun_disc_vert);
   disc.fragment = spirv(morgana_spirv_sun_disc_frag);
   disc.bindings = disc_bindings;
   disc.push_constant_bytes = sizeof(DiscPush);
   disc.alpha_blend = true;  // premultiplied over with alpha 0: additive, the sea mask stays
   disc_pipeline_ = create_graphics_pipeline(ctx, disc);
   table_sampler_ = create_sampler(ctx, VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE);
-  block_ = create_buffer(ctx, sizeof(SunTableStd140), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, Memory::host_visible);
+  block_ = create_buffer(ctx, sizeof(SunTableStd140), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, Memory::host_visible);
 }
 
 SunPass::~SunPass() {
@@ -59,7 +63,7 @@ SunPass::~SunPass() {
   destroy(ctx_, table_sampler_);
   destroy(ctx_, disc_pipeline_);
   destroy(ctx_, sky_pipeline_);
-  destroy(ctx_, sky_grid_pipeline_);
+  destroy(ctx_, sky_dome_pipeline_);
 }
 
 void SunPass::set_table(const atmosphere::RefractionTable& table) {
@@ -101,7 +105,7 @@ glm::vec4 SunPass::sun_argument(const SunFrame& frame) {
   return {float(frame.sun_elevation), float(frame.sun_azimuth), float(sky::kSolarRadius), 0.0f};
 }
 
-Descriptor SunPass::table_uniform() const { return Descriptor::uniform_buffer(block_.buffer); }
+Descriptor SunPass::table_buffer() const { return Descriptor::storage_buffer(block_.buffer); }
 Descriptor SunPass::table_texture() const { return Descriptor::sampled_image(table_image_.ref.view, table_sampler_); }
 
 double SunPass::sky_sun_elevation(double true_elevation) const {
@@ -120,30 +124,38 @@ graph::ImageHandle SunPass::add(graph::Graph& graph, graph::ImageHandle sky_text
   upload_bands(frame.turbidity);
   used_ = true;
   const double sea_horizon = table_->sea_horizon[green_band(table_->bands_nm)];
-  const SkyPush sky_push{frame.camera,
-                         glm::vec4(float(std::sin(frame.sun_azimuth)), float(std::cos(frame.sun_azimuth)), 0.0f, 0.0f),
-                         glm::vec4(float(std::sin(sea_horizon)), float(kSkyGridColumns), float(kSkyGridRows), 0.0f)};
-  // The grid interpolates azimuths, which are singular at the zenith: views reaching high up use the per-pixel path.
-  const glm::vec3 top = glm::normalize(glm::vec3(frame.camera.forward) + glm::vec3(frame.camera.up));
-  const bool grid = top.z < std::sin(glm::radians(kSkyGridMaxElevationDeg));
+  const glm::vec2 towards_sun(std::sin(frame.sun_azimuth), std::cos(frame.sun_azimuth));
+  const SkyPush pixel_push{frame.camera, glm::vec4(towards_sun, 0.0f, 0.0f),
+                           glm::vec4(float(std::sin(sea_horizon)), 0.0f, 0.0f, 0.0f)};
+  const DomeCells cells = visible_dome_cells(frame.camera, frame.sun_azimuth, sea_horizon,
+                                             int(sky::kSkyTextureWidth), int(sky::kSkyTextureHeight));
+  const SkyDomePush dome_push{frame.camera, glm::vec4(towards_sun, float(sea_horizon), float(std::sin(sea_horizon))),
+                              glm::ivec4(cells.first_column, cells.column_count, cells.first_row, 0)};
+  const bool per_pixel = frame.per_pixel_sky;
   graph.add_pass(
       "sun.sky", graph::PassKind::Graphics,
       [&](graph::PassBuilder& b) {
-        b.read(sky_texture, graph::Use::FragmentSampled);
+        b.read(sky_texture, per_pixel ? graph::Use::FragmentSampled : graph::Use::VertexSampled);
         hdr_target = b.write(hdr_target, graph::Use::ColorAttachment);
       },
-      [this, grid, sky_push, sky_texture, sky_sampler, target = hdr_target](const graph::PassContext& pc) {
+      [this, per_pixel, pixel_push, dome_push, cells, sky_texture, sky_sampler, target = hdr_target](
+          const graph::PassContext& pc) {
         VkCommandBuffer cmd = recording(pc).cmd;
         begin_rendering(cmd, image(pc, target), nullptr);  // every pixel is written
-        bind(cmd, grid ? sky_grid_pipeline_ : sky_pipeline_,
-             {Descriptor::sampled_image(image(pc, sky_texture).view, sky_sampler)}, &sky_push, sizeof(sky_push));
-        vkCmdDraw(cmd, grid ? 6 * kSkyGridColumns * kSkyGridRows : 3, 1, 0, 0);
+        const Descriptor sky = Descriptor::sampled_image(image(pc, sky_texture).view, sky_sampler);
+        if (per_pixel) {
+          bind(cmd, sky_pipeline_, {sky}, &pixel_push, sizeof(pixel_push));
+          vkCmdDraw(cmd, 3, 1, 0, 0);
+        } else {
+          bind(cmd, sky_dome_pipeline_, {sky}, &dome_push, sizeof(dome_push));
+          vkCmdDraw(cmd, uint32_t(6 * cells.count()), 1, 0, 0);
+        }
         vkCmdEndRendering(cmd);
       });
 
   const ScreenRect rect = screen_rect(frame.camera, apparent_extent(frame));
   if (rect.empty()) return hdr_target;
-  const DiscPush disc_push{frame.camera, sun_argument(frame)};
+  const DiscPush disc_push{frame.camera, sun_argument(frame), glm::vec4(0.0f)};
   graph.add_pass(
       "sun.disc", graph::PassKind::Graphics,
       [&](graph::PassBuilder& b) {
@@ -153,16 +165,15 @@ graph::ImageHandle SunPass::add(graph::Graph& graph, graph::ImageHandle sky_text
         VkCommandBuffer cmd = recording(pc).cmd;
         const ImageRef& img = image(pc, target);
         begin_rendering(cmd, img, nullptr);
-        // The rectangle, widened by 2 pixels for the anti-aliased edge, is all the pass rasterises.
+        // The rectangle, widened by 2 pixels for the anti-aliased edge and snapped to pixel edges, is all the pass
+        // rasterises.
         const double w = img.extent.width, h = img.extent.height;
-        const int32_t x0 = std::max(0, int32_t(std::floor(rect.u0 * w)) - 2);
-        const int32_t y0 = std::max(0, int32_t(std::floor(rect.v0 * h)) - 2);
-        const int32_t x1 = std::min(int32_t(w), int32_t(std::ceil(rect.u1 * w)) + 2);
-        const int32_t y1 = std::min(int32_t(h), int32_t(std::ceil(rect.v1 * h)) + 2);
-        const VkRect2D scissor{{x0, y0}, {uint32_t(std::max(0, x1 - x0)), uint32_t(std::max(0, y1 - y0))}};
-        vkCmdSetScissor(cmd, 0, 1, &scissor);
-        bind(cmd, disc_pipeline_, {table_uniform(), table_texture()}, &disc_push, sizeof(disc_push));
-        vkCmdDraw(cmd, 3, 1, 0, 0);
+        DiscPush push = disc_push;
+        push.rect = glm::vec4(std::max(0.0, std::floor(rect.u0 * w) - 2.0) / w, std::max(0.0, std::floor(rect.v0 * h) - 2.0) / h,
+                              std::min(w, std::ceil(rect.u1 * w) + 2.0) / w, std::min(h, std::ceil(rect.v1 * h) + 2.0) / h);
+        if (getenv("TINY")) push.rect = glm::vec4(push.rect.x, push.rect.y, push.rect.x + 1.0 / w, push.rect.y + 1.0 / h);
+        bind(cmd, disc_pipeline_, {table_buffer(), table_texture()}, &push, sizeof(push));
+        vkCmdDraw(cmd, 6, 1, 0, 0);
         vkCmdEndRendering(cmd);
       });
   return hdr_target;

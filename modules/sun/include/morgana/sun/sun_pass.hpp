@@ -1,7 +1,8 @@
 #pragma once
 // The sky and sun passes (issue 5) as render-graph passes.
-//   sun.sky  full screen: sky texture radiance at each view direction (one bilinear sample), alpha 1 = sky;
-//            below the green band's sea horizon alpha 0 (the ocean's) with the horizon's sky as a defined colour.
+//   sun.sky  full screen: the sky texture's radiance at each view direction, interpolated over a mesh of its texel
+//            centres (the dome, sky_dome.hpp; or one bilinear sample per pixel), alpha 1 = sky; below the green
+//            band's sea horizon alpha 0 (the ocean's) with the horizon's sky as a defined colour.
 //   sun.disc only inside the screen rectangle bounding the sun's apparent images: per band the refraction-table
 //            lookup -> true direction -> inside the disc? -> Hosek-Wilkie 2013 solar radiance x limb darkening x
 //            Beer-Lambert extinction along the bent ray (sun_bands.hpp) -> CIE weights to linear sRGB, added to the
@@ -29,6 +30,7 @@ struct SunFrame {
   double sun_elevation = 0.0;    // rad, true (unrefracted), [-pi/2, pi/2]
   double sun_azimuth = 0.0;      // rad, clockwise from north
   double turbidity = 3.0;        // [1, 10], the sky's
+  bool per_pixel_sky = false;    // sun.sky samples the sky texture per pixel instead of interpolating the dome
 };
 
 class SunPass {
@@ -55,8 +57,8 @@ class SunPass {
                          graph::ImageHandle hdr_target, const SunFrame& frame);
 
   // For other shaders that call sun_image_radiance() (shaders/common/sun_image.glsl): the two descriptors to bind
-  // at SUN_TABLE_UBO_BINDING and SUN_TABLE_TEXTURE_BINDING, valid after set_table(), and the `sun` argument.
-  Descriptor table_uniform() const;
+  // at SUN_TABLE_BUFFER_BINDING and SUN_TABLE_TEXTURE_BINDING, valid after set_table(), and the `sun` argument.
+  Descriptor table_buffer() const;
   Descriptor table_texture() const;
   static glm::vec4 sun_argument(const SunFrame& frame);
 
@@ -68,7 +70,7 @@ class SunPass {
  private:
   void upload_bands(double turbidity);
   Context& ctx_;
-  Pipeline sky_pipeline_{}, sky_grid_pipeline_{}, disc_pipeline_{};
+  Pipeline sky_pipeline_{}, sky_dome_pipeline_{}, disc_pipeline_{};
   VkSampler table_sampler_ = VK_NULL_HANDLE;
   Image table_image_{};
   Buffer block_{};
