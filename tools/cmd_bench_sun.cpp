@@ -1,4 +1,4 @@
-// `morgana bench sun --width W --height H [--frames N] [--profile P] [--fov-deg F] [--per-pixel-sky]`: GPU time of
+// `morgana bench sun --width W --height H [--frames N] [--profile P] [--fov-deg F] [--sky automatic|dome|per-pixel]`: GPU time of
 // the sky pass and the sun pass (median over N frames after a warm-up) for a sun touching the horizon, looking at
 // it 2 deg up, JSON on stdout. lavapipe's per-pass timestamps are not reliable (its rasteriser threads run behind
 // the command stream); the sum, first to last timestamp, is.
@@ -26,7 +26,7 @@ struct Options {
   std::string profile = "thesis-inferior";
   double elevation_deg = -0.2;
   double fov_deg = 50.0;
-  bool per_pixel_sky = false;
+  std::string sky = "automatic";
 };
 
 void run(const Options& o) {
@@ -55,7 +55,8 @@ void run(const Options& o) {
     camera.height_px = o.height;
     GpuTimer timer(*ctx);
     sun::SunFrame frame{camera.gpu(), elevation, glm::radians(270.0), 3.0};
-    frame.per_pixel_sky = o.per_pixel_sky;
+    frame.sky_shading = o.sky == "dome" ? sun::SkyShading::dome
+                      : o.sky == "per-pixel" ? sun::SkyShading::per_pixel : sun::SkyShading::automatic;
     for (int f = 0; f < 3 + o.frames; ++f) {
       renderer.render(pass, frame, &timer, false);
       if (f < 3) continue;
@@ -71,7 +72,7 @@ void run(const Options& o) {
   j["profile"] = o.profile;
   j["sun_elevation_deg"] = o.elevation_deg;
   j["fov_deg"] = o.fov_deg;
-  j["sky"] = o.per_pixel_sky ? "per pixel" : "dome";
+  j["sky"] = o.sky;
   j["sky_pass_median_ms"] = median(times["sun.sky"]);
   j["sun_pass_median_ms"] = median(times["sun.disc"]);
   j["sky_plus_sun_median_ms"] = median(times["frame"]);
@@ -88,7 +89,9 @@ void setup(CLI::App& root) {
   cmd->add_option("--profile", o->profile, "built-in profile or profile JSON file")->capture_default_str();
   cmd->add_option("--elevation-deg", o->elevation_deg, "true sun elevation")->capture_default_str();
   cmd->add_option("--fov-deg", o->fov_deg, "vertical field of view [0.1, 120]")->capture_default_str();
-  cmd->add_flag("--per-pixel-sky", o->per_pixel_sky, "sample the sky texture per pixel instead of the dome");
+  cmd->add_option("--sky", o->sky, "how the sky pass reads the sky texture: automatic, dome, per-pixel")
+      ->check(CLI::IsMember({"automatic", "dome", "per-pixel"}))
+      ->capture_default_str();
   cmd->callback([o] { run(*o); });
 }
 

@@ -20,6 +20,7 @@ morgana_add_module(sky
     src/twilight.cpp
     src/sky_texture.cpp
     src/sky_texture_pass.cpp
+    src/sky_texture_cache.cpp
     src/sky_texture_reader.cpp
     src/sky_sample_error.cpp
     ${sky_data_source}

@@ -5,6 +5,7 @@ morgana_add_module(sun
     src/sun_extent.cpp
     src/sun_reference.cpp
     src/sky_dome.cpp
+    src/view_extent.cpp
     src/sun_pass.cpp
     src/offline.cpp
     src/green_flash.cpp

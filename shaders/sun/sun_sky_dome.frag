@@ -4,7 +4,8 @@
 layout(push_constant) uniform SkyDomePush {
   vec4 camera[4];
   vec4 sun;
-  ivec4 cells;
+  ivec4 grid;
+  ivec4 windows;
 } pc;
 
 layout(location = 0) in vec4 radiance_height;

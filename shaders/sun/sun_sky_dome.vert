@@ -11,11 +11,12 @@
 
 layout(set = 0, binding = 0) uniform sampler2D sky_texture;
 
-// 96 bytes; host mirror: modules/sun/src/gpu_layout.hpp (SkyDomePush).
+// 112 bytes; host mirror: modules/sun/src/gpu_layout.hpp (SkyDomePush).
 layout(push_constant) uniform SkyDomePush {
   CameraGpu camera;
   vec4 sun;     // xy: unit horizontal vector towards the sun's azimuth; z: sea horizon (rad); w: sin(sea horizon)
-  ivec4 cells;  // first column, column count, first row (DomeCells)
+  ivec4 grid;     // DomeGrid: column count, first column, fine columns, first row
+  ivec4 windows;  // xyz: DomeGrid::row_windows
 } pc;
 
 // Perspective-correct: on the flat triangle between three unit directions the interpolated z is the point's
@@ -26,9 +27,12 @@ const float near_plane = 1e-4;  // clip w of a direction 89.99 degrees off the v
 
 void main() {
   const ivec2 corner[6] = ivec2[](ivec2(0, 0), ivec2(1, 0), ivec2(0, 1), ivec2(1, 0), ivec2(1, 1), ivec2(0, 1));
+  int columns = pc.grid.x;
   int cell = gl_VertexIndex / 6;
-  ivec2 dome = ivec2(pc.cells.x + cell % pc.cells.y, pc.cells.z + cell / pc.cells.y) + corner[gl_VertexIndex % 6];
+  ivec2 vertex = ivec2(cell % (columns - 1), cell / (columns - 1)) + corner[gl_VertexIndex % 6];
   ivec2 size = textureSize(sky_texture, 0);
+  ivec2 dome = ivec2(sky_dome_grid_column(pc.grid.y + vertex.x, pc.grid.z, size.x),
+                     sky_dome_grid_row(pc.grid.w + vertex.y, pc.windows.xyz, size.y));
 
   float azimuth = sky_dome_column_azimuth(dome.x, size.x);
   float elevation = sky_dome_row_elevation(dome.y, pc.sun.z, size.y);

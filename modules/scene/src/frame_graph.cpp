@@ -45,7 +45,7 @@ ocean::OceanWavesSettings waves_settings(const Ocean& o) {
 }
 }  // namespace
 
-FrameModules::FrameModules(Context& c) : ctx(c), sky(c), sun(c), waves(c), surface(c), tonemapper(c) {}
+FrameModules::FrameModules(Context& c) : ctx(c), sky(c), sky_texture(c, sky), sun(c), waves(c), surface(c), tonemapper(c) {}
 
 void validate(const Scene& s) {
   require_range("sun.elevation_deg", s.sun.elevation_deg, -10.0, 90.0);
@@ -107,7 +107,9 @@ void build_frame(graph::Graph& g, Executor& executor, FrameModules& m, const Sce
   // The sky's circumsolar glow is centred on the disc that is seen (its apparent elevation).
   const sky::CookedSky cooked =
       sky::cook(scene.sky.turbidity, scene.sky.albedo, m.sun.sky_sun_elevation(sun_true.elevation));
-  const graph::ImageHandle sky_texture = m.sky.add(g, cooked);
+  const graph::ImageHandle sky_texture = m.sky_texture.add(g, cooked);
+  m.sky_texture.bind(executor);
+  report.rebuilt_sky_texture = m.sky_texture.rewritten();
   graph::ImageHandle hdr = g.create_image("hdr", {width, height, uint32_t(kHdrFormat)});
   const sun::SunFrame sun_frame{camera.gpu(), sun_true.elevation, sun_true.azimuth, scene.sky.turbidity};
   hdr = m.sun.add(g, sky_texture, m.sky.sampler(), hdr, sun_frame);

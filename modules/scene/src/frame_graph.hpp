@@ -14,6 +14,7 @@
 #include "morgana/ocean/ocean_surface_pass.hpp"
 #include "morgana/ocean/ocean_waves.hpp"
 #include "morgana/scene/renderer.hpp"
+#include "morgana/sky/sky_texture_cache.hpp"
 #include "morgana/sky/sky_texture_pass.hpp"
 #include "morgana/sun/sun_pass.hpp"
 #include "morgana/tonemap/tonemapper.hpp"
@@ -24,6 +25,7 @@ struct FrameModules {
   explicit FrameModules(Context& ctx);
   Context& ctx;
   sky::SkyTexturePass sky;
+  sky::SkyTextureCache sky_texture;  // rewritten only when the cooked sky changes
   sun::SunPass sun;
   ocean::OceanWaves waves;
   ocean::OceanSurfacePass surface;

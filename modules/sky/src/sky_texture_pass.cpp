@@ -26,14 +26,18 @@ graph::ImageHandle SkyTexturePass::add(graph::Graph& g, const CookedSky& sky, ui
   // At least two texels per axis: the first and last texel centres are the map's end points.
   require_range("sky texture width", width, 2, 4096);
   require_range("sky texture height", height, 2, 4096);
-  graph::ImageHandle texture = g.create_image("sky_texture", {width, height, uint32_t(kSkyTextureFormat)});
+  return write(g, g.create_image("sky_texture", {width, height, uint32_t(kSkyTextureFormat)}), sky);
+}
+
+graph::ImageHandle SkyTexturePass::write(graph::Graph& g, graph::ImageHandle texture, const CookedSky& sky) {
   const SkyTexturePush push = sky_texture_push(sky);
   g.add_pass("sky_texture", graph::PassKind::Compute,
              [&](graph::PassBuilder& b) { texture = b.write(texture, graph::Use::ComputeStorage); },
-             [this, push, texture, width, height](const graph::PassContext& pc) {
+             [this, push, texture](const graph::PassContext& pc) {
                VkCommandBuffer cmd = recording(pc).cmd;
-               bind(cmd, pipeline_, {Descriptor::storage_image(image(pc, texture).view)}, &push, sizeof push);
-               vkCmdDispatch(cmd, groups(width, kGroupWidth), height, 1);
+               const ImageRef& target = image(pc, texture);
+               bind(cmd, pipeline_, {Descriptor::storage_image(target.view)}, &push, sizeof push);
+               vkCmdDispatch(cmd, groups(target.extent.width, kGroupWidth), target.extent.height, 1);
              });
   return texture;
 }

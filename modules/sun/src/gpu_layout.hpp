@@ -34,9 +34,10 @@ static_assert(sizeof(SkyPush) == 96);
 struct SkyDomePush {
   CameraGpu camera;
   glm::vec4 sun;     // xy: unit horizontal vector towards the sun; z: sea horizon (rad); w: its sine
-  glm::ivec4 cells;  // DomeCells: first column, column count, first row
+  glm::ivec4 grid;     // DomeGrid: column count, first column, fine columns, first row
+  glm::ivec4 windows;  // xyz: DomeGrid::row_windows
 };
-static_assert(sizeof(SkyDomePush) == 96);
+static_assert(sizeof(SkyDomePush) == 112);
 
 struct DiscPush {
   CameraGpu camera;

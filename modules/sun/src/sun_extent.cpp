@@ -4,6 +4,8 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
+#include "morgana/sun/view_extent.hpp"
+
 namespace morgana::sun {
 
 ApparentBox apparent_box(const atmosphere::RefractionTable& table, const std::vector<SunBand>& bands,
@@ -32,19 +34,35 @@ ScreenRect screen_rect(const CameraGpu& camera, const ApparentBox& box) {
   const double right_scale = glm::length(right), up_scale = glm::length(up);
   ScreenRect r{1.0, 1.0, 0.0, 0.0};
   constexpr int kSteps = 8;
+  bool behind = false, in_front = false;
   for (int i = 0; i <= kSteps; ++i)
     for (int j = 0; j <= kSteps; ++j) {
       const double altitude = box.altitude_lo + (box.altitude_hi - box.altitude_lo) * i / kSteps;
       const double azimuth = box.azimuth + box.azimuth_half_width * (2.0 * j / kSteps - 1.0);
       const glm::dvec3 d = direction_from_angles(azimuth, std::clamp(altitude, -M_PI / 2, M_PI / 2));
       const double depth = glm::dot(d, forward);
-      if (depth <= 1e-3) return {0.0, 0.0, 1.0, 1.0};  // behind or beside the eye: be conservative
+      if (depth <= 1e-3) {
+        behind = true;
+        continue;
+      }
+      in_front = true;
       // Inverse of camera_ray: d ~ forward + ndc.x * right - ndc.y * up.
       const double ndc_x = glm::dot(d, right) / (right_scale * right_scale * depth);
       const double ndc_y = -glm::dot(d, up) / (up_scale * up_scale * depth);
       r.u0 = std::min(r.u0, 0.5 * (ndc_x + 1.0)), r.u1 = std::max(r.u1, 0.5 * (ndc_x + 1.0));
       r.v0 = std::min(r.v0, 0.5 * (ndc_y + 1.0)), r.v1 = std::max(r.v1, 0.5 * (ndc_y + 1.0));
     }
+  if (!in_front) return {};                        // wholly behind the eye
+  if (behind) {
+    // Across the eye's plane, where projection fails: the whole screen if the box's angles meet the view's.
+    const ViewExtent view = view_extent(camera, box.azimuth);
+    const bool altitudes_meet = box.altitude_lo <= view.elevation_max && box.altitude_hi >= view.elevation_min;
+    const double half_width = box.azimuth_half_width;
+    bool azimuths_meet = view.full_circle || half_width >= M_PI;
+    for (double turn : {-2.0 * M_PI, 0.0, 2.0 * M_PI})  // the view's unwrapped azimuths may pass +-pi
+      azimuths_meet |= view.azimuth_min <= turn + half_width && view.azimuth_max >= turn - half_width;
+    return altitudes_meet && azimuths_meet ? ScreenRect{0.0, 0.0, 1.0, 1.0} : ScreenRect{};
+  }
   r.u0 = std::max(r.u0, 0.0), r.v0 = std::max(r.v0, 0.0), r.u1 = std::min(r.u1, 1.0), r.v1 = std::min(r.v1, 1.0);
   return r;
 }

@@ -43,6 +43,7 @@ SunPass::SunPass(Context& ctx) : ctx_(ctx) {
   sky_pipeline_ = create_graphics_pipeline(ctx, sky);
   GraphicsPipelineInfo dome = sky;
   dome.vertex = spirv(morgana_spirv_sun_sky_dome_vert);
+  dome.push_constant_bytes = sizeof(SkyDomePush);
   dome.fragment = spirv(morgana_spirv_sun_sky_dome_frag);
   sky_dome_pipeline_ = create_graphics_pipeline(ctx, dome);
   const VkDescriptorType disc_bindings[] = {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER};
@@ -127,19 +128,23 @@ graph::ImageHandle SunPass::add(graph::Graph& graph, graph::ImageHandle sky_text
   const glm::vec2 towards_sun(std::sin(frame.sun_azimuth), std::cos(frame.sun_azimuth));
   const SkyPush pixel_push{frame.camera, glm::vec4(towards_sun, 0.0f, 0.0f),
                            glm::vec4(float(std::sin(sea_horizon)), 0.0f, 0.0f, 0.0f)};
-  const DomeCells cells = visible_dome_cells(frame.camera, frame.sun_azimuth, sea_horizon,
-                                             int(sky::kSkyTextureWidth), int(sky::kSkyTextureHeight));
+  const DomeGrid dome = visible_dome_grid(frame.camera, frame.sun_azimuth, frame.sun_elevation, sea_horizon,
+                                         int(sky::kSkyTextureWidth), int(sky::kSkyTextureHeight));
+  // A wide view's dome has more triangles than a pixel sample costs (sun_pass.hpp).
+  const bool per_pixel = frame.sky_shading == SkyShading::per_pixel ||
+                         (frame.sky_shading == SkyShading::automatic && dome.cells() > kDomeMaxCells);
   const SkyDomePush dome_push{frame.camera, glm::vec4(towards_sun, float(sea_horizon), float(std::sin(sea_horizon))),
-                              glm::ivec4(cells.first_column, cells.column_count, cells.first_row, 0)};
-  const bool per_pixel = frame.per_pixel_sky;
+                              glm::ivec4(dome.column_count, dome.first_column, dome.fine_columns, dome.first_row),
+                              glm::ivec4(dome.row_windows, 0)};
+  const uint32_t dome_vertices = uint32_t(6 * dome.cells());
   graph.add_pass(
       "sun.sky", graph::PassKind::Graphics,
       [&](graph::PassBuilder& b) {
         b.read(sky_texture, per_pixel ? graph::Use::FragmentSampled : graph::Use::VertexSampled);
         hdr_target = b.write(hdr_target, graph::Use::ColorAttachment);
       },
-      [this, per_pixel, pixel_push, dome_push, cells, sky_texture, sky_sampler, target = hdr_target](
-          const graph::PassContext& pc) {
+      [this, per_pixel, pixel_push, dome_push, dome_vertices, sky_texture, sky_sampler,
+       target = hdr_target](const graph::PassContext& pc) {
         VkCommandBuffer cmd = recording(pc).cmd;
         begin_rendering(cmd, image(pc, target), nullptr);  // every pixel is written
         const Descriptor sky = Descriptor::sampled_image(image(pc, sky_texture).view, sky_sampler);
@@ -148,7 +153,7 @@ graph::ImageHandle SunPass::add(graph::Graph& graph, graph::ImageHandle sky_text
           vkCmdDraw(cmd, 3, 1, 0, 0);
         } else {
           bind(cmd, sky_dome_pipeline_, {sky}, &dome_push, sizeof(dome_push));
-          vkCmdDraw(cmd, uint32_t(6 * cells.count()), 1, 0, 0);
+          vkCmdDraw(cmd, dome_vertices, 1, 0, 0);
         }
         vkCmdEndRendering(cmd);
       });

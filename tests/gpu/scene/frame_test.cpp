@@ -78,9 +78,30 @@ TEST_F(Frame, PrecomputationRerunsOnlyWhenItsInputsChange) {
   render(renderer, s, 64, 36);
   EXPECT_TRUE(renderer.report().rebuilt_refraction);
   EXPECT_TRUE(renderer.report().rebuilt_ocean_spectrum);
-  s.time_s += 1.0;
+  EXPECT_TRUE(renderer.report().rebuilt_sky_texture);
+  EXPECT_TRUE(ran(renderer, "sky_texture"));
+  s.time_s += 1.0;  // the waves move, the sky stays
+  render(renderer, s, 64, 36);
+  EXPECT_FALSE(renderer.report().rebuilt_sky_texture);
+  EXPECT_FALSE(ran(renderer, "sky_texture"));
+  {
+    // The held texture is the one a fresh renderer writes: the frames agree to the bit.
+    const auto held = morgana::scene::render_offline(ctx, renderer, true);
+    Renderer fresh_renderer(ctx);
+    fresh_renderer.set_scene(renderer.scene());
+    const auto fresh = morgana::scene::render_offline(ctx, fresh_renderer, true);
+    EXPECT_TRUE(fresh_renderer.report().rebuilt_sky_texture);
+    ASSERT_EQ(held.rgba.size(), fresh.rgba.size());
+    size_t sky_pixels = 0;
+    for (size_t p = 0; p < held.rgba.size() / 4; ++p) {
+      sky_pixels += held.rgba[p * 4 + 3] > 0.0f;
+      for (int c = 0; c < 4; ++c) ASSERT_EQ(held.rgba[p * 4 + c], fresh.rgba[p * 4 + c]) << "pixel " << p;
+    }
+    EXPECT_GT(sky_pixels, 64u * 10u);
+  }
   s.sun.elevation_deg += 0.1;
   render(renderer, s, 64, 36);
+  EXPECT_TRUE(renderer.report().rebuilt_sky_texture);
   EXPECT_FALSE(renderer.report().rebuilt_refraction);
   EXPECT_FALSE(renderer.report().rebuilt_ocean_spectrum);
   s.camera.height_m = 20.0;

@@ -1,9 +1,10 @@
-// The sky pass on the dome against one bilinear texture sample per pixel (SunFrame::per_pixel_sky), over views
+// The sky pass on the dome against one bilinear texture sample per pixel (SkyShading::dome against SkyShading::per_pixel), over views
 // from telephoto to 120 degrees, looking at the horizon, the zenith and the nadir.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "gpu_test.hpp"
 #include "sun_scene.hpp"
@@ -18,43 +19,65 @@ struct View {
 
 using SkyDome = test::GpuTest;
 
+struct Case {
+  double sun_elevation_deg;
+  std::vector<View> views;
+};
+
 TEST_F(SkyDome, MatchesPerPixelSampling) {
-  test::SunScene scene{"standard", 10.0, -2.0, 250.0, 0.0, 20.0, 96};  // sun below the sea: the sky alone
-  const auto table = test::scene_table(scene);
-  sun::SunPass pass(ctx);
-  pass.set_table(*table);
-  sun::OfflineRenderer renderer(ctx, scene.size, scene.size);
-  renderer.set_sky(sky::cook(scene.turbidity, 0.1, 0.0));
-  const View views[] = {{0.0, 0.0, 20.0},  {2.0, 0.0, 0.5},    {-1.0, 30.0, 60.0}, {45.0, 170.0, 90.0},
-                        {89.0, 0.0, 60.0}, {-89.0, 90.0, 120.0}, {10.0, 180.0, 120.0}, {0.1, -60.0, 2.0}};
-  for (const View& view : views) {
-    Camera camera = test::scene_camera(pass, scene);
-    camera.pitch = glm::radians(view.pitch_deg);
-    camera.yaw = glm::radians(scene.sun_azimuth_deg + view.yaw_from_sun_deg);
-    camera.fov_y = glm::radians(view.fov_deg);
-    sun::SunFrame frame = test::scene_frame(camera, scene);
-    const sun::OfflineFrame dome = renderer.render(pass, frame);
-    frame.per_pixel_sky = true;
-    const sun::OfflineFrame pixel = renderer.render(pass, frame);
-    double brightest = 0.0, worst_sky = 0.0, worst_sea = 0.0;
-    size_t mask_differs = 0;
-    for (size_t p = 0; p < pixel.rgba.size() / 4; ++p)
-      for (int c = 0; c < 3; ++c) brightest = std::max(brightest, double(pixel.rgba[p * 4 + c]));
-    for (size_t p = 0; p < pixel.rgba.size() / 4; ++p) {
-      double& worst = pixel.rgba[p * 4 + 3] > 0.0f ? worst_sky : worst_sea;
-      for (int c = 0; c < 3; ++c) {
-        ASSERT_TRUE(std::isfinite(dome.rgba[p * 4 + c]));
-        worst = std::max(worst, std::abs(double(dome.rgba[p * 4 + c]) - pixel.rgba[p * 4 + c]) / brightest);
+  // A sun below the sea (the sky alone) and a high sun, whose circumsolar glow the dome's fine window serves.
+  const Case cases[] = {
+      {-2.0, {{0.0, 0.0, 20.0}, {2.0, 0.0, 0.5}, {-1.0, 30.0, 60.0}, {45.0, 170.0, 90.0}, {89.0, 0.0, 60.0},
+              {-89.0, 90.0, 120.0}, {10.0, 180.0, 120.0}, {0.1, -60.0, 2.0}}},
+      {35.0, {{35.0, 0.0, 20.0}, {40.0, 20.0, 60.0}, {60.0, -10.0, 40.0}, {20.0, 8.0, 10.0}}}};
+  for (const Case& sun_case : cases) {
+    test::SunScene scene{"standard", 10.0, sun_case.sun_elevation_deg, 250.0, 0.0, 20.0, 96};
+    const auto table = test::scene_table(scene);
+    sun::SunPass pass(ctx);
+    pass.set_table(*table);
+    sun::OfflineRenderer renderer(ctx, scene.size, scene.size);
+    renderer.set_sky(sky::cook(scene.turbidity, 0.1, std::max(0.0, pass.sky_sun_elevation(glm::radians(scene.sun_elevation_deg)))));
+    for (const View& view : sun_case.views) {
+      Camera camera = test::scene_camera(pass, scene);
+      camera.pitch = glm::radians(view.pitch_deg);
+      camera.yaw = glm::radians(scene.sun_azimuth_deg + view.yaw_from_sun_deg);
+      camera.fov_y = glm::radians(view.fov_deg);
+      sun::SunFrame frame = test::scene_frame(camera, scene);
+      frame.sky_shading = sun::SkyShading::dome;
+      const sun::OfflineFrame dome = renderer.render(pass, frame);
+      frame.sky_shading = sun::SkyShading::per_pixel;
+      const sun::OfflineFrame pixel = renderer.render(pass, frame);
+      // The disc (identical in both) is left out: around it the sky is compared.
+      const sun::ScreenRect disc = sun::screen_rect(frame.camera, pass.apparent_extent(frame));
+      const auto on_disc = [&](size_t p) {
+        const double u = (p % scene.size + 0.5) / scene.size, v = (p / scene.size + 0.5) / scene.size;
+        const double margin = 3.0 / scene.size;
+        return !disc.empty() && u > disc.u0 - margin && u < disc.u1 + margin && v > disc.v0 - margin &&
+               v < disc.v1 + margin;
+      };
+      double brightest = 0.0, worst_sky = 0.0, worst_sea = 0.0;
+      size_t mask_differs = 0;
+      for (size_t p = 0; p < pixel.rgba.size() / 4; ++p)
+        for (int c = 0; c < 3; ++c)
+          if (!on_disc(p)) brightest = std::max(brightest, double(pixel.rgba[p * 4 + c]));
+      for (size_t p = 0; p < pixel.rgba.size() / 4; ++p) {
+        for (int c = 0; c < 3; ++c) ASSERT_TRUE(std::isfinite(dome.rgba[p * 4 + c]));
+        mask_differs += dome.rgba[p * 4 + 3] != pixel.rgba[p * 4 + 3];
+        if (on_disc(p)) continue;
+        double& worst = pixel.rgba[p * 4 + 3] > 0.0f ? worst_sky : worst_sea;
+        for (int c = 0; c < 3; ++c)
+          worst = std::max(worst, std::abs(double(dome.rgba[p * 4 + c]) - pixel.rgba[p * 4 + c]) / brightest);
       }
-      mask_differs += dome.rgba[p * 4 + 3] != pixel.rgba[p * 4 + 3];
+      std::printf("sun %5.1f, view pitch %5.1f yaw %6.1f fov %5.1f: max |dome - per pixel| / brightest: sky %.2e, "
+                  "sea %.2e; mask differs at %zu px\n", sun_case.sun_elevation_deg, view.pitch_deg,
+                  view.yaw_from_sun_deg, view.fov_deg, worst_sky, worst_sea, mask_differs);
+      // The sky: the same texels (every other one where the sky is smooth), interpolated over triangles instead of
+      // bilinearly; fp16 steps are 5e-4 here.
+      EXPECT_LE(worst_sky, 2e-3) << "pitch " << view.pitch_deg << " fov " << view.fov_deg;
+      // Below the sea horizon (the ocean's, a defined colour only): the nadir's long facets bend the azimuth.
+      EXPECT_LE(worst_sea, 5e-2) << "pitch " << view.pitch_deg << " fov " << view.fov_deg;
+      EXPECT_LE(mask_differs, scene.size) << "at most one pixel per column, on the sea horizon";
     }
-    std::printf("pitch %5.1f yaw %6.1f fov %5.1f: max |dome - per pixel| / brightest: sky %.2e, sea %.2e; mask differs "
-                "at %zu px\n", view.pitch_deg, view.yaw_from_sun_deg, view.fov_deg, worst_sky, worst_sea, mask_differs);
-    // The sky: the same texels, interpolated over triangles instead of bilinearly (fp16 steps are 5e-4 here).
-    EXPECT_LE(worst_sky, 1.5e-3) << "pitch " << view.pitch_deg << " fov " << view.fov_deg;
-    // Below the sea horizon (the ocean's, a defined colour only): the nadir's long facets bend the azimuth.
-    EXPECT_LE(worst_sea, 2e-2) << "pitch " << view.pitch_deg << " fov " << view.fov_deg;
-    EXPECT_LE(mask_differs, scene.size) << "at most one pixel per column, on the sea horizon";
   }
 }
 

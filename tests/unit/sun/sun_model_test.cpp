@@ -87,6 +87,18 @@ TEST(SunExtent, EmptyBelowTheSeaHorizonAndTightAboveIt) {
   EXPECT_LT(r.u0, 0.5);
   EXPECT_GT(r.u1, 0.5);
   EXPECT_NEAR(r.v1 - r.v0, 0.52 / 10.0, 0.01);  // ~ the disc's diameter over the field of view
+  // Behind the eye, or across its plane but outside a wide view: nothing to draw.
+  camera.yaw = 1.0 + M_PI;
+  EXPECT_TRUE(sun::screen_rect(camera.gpu(), high).empty());
+  camera.yaw = 1.0 + 0.5 * M_PI, camera.pitch = 0.0, camera.fov_y = 120.0 * kDeg;
+  sun::ApparentBox across = high;  // 90 deg to the view's left, reaching 52 deg round, across the eye's plane
+  across.azimuth_half_width = 0.9;
+  across.altitude_lo = 75.0 * kDeg, across.altitude_hi = 80.0 * kDeg;  // above the view's highest corner (68 deg)
+  EXPECT_TRUE(sun::screen_rect(camera.gpu(), across).empty());
+  across.altitude_lo = 0.0, across.altitude_hi = 30.0 * kDeg;  // within the view's elevations: the whole screen
+  const sun::ScreenRect whole = sun::screen_rect(camera.gpu(), across);
+  EXPECT_EQ(whole.u0, 0.0);
+  EXPECT_EQ(whole.v1, 1.0);
 }
 
 TEST(SunReference, OmegaHasTwoImagesInOneColumn) {

@@ -31,6 +31,7 @@ struct FrameReport {
   std::vector<std::string> culled_passes;
   std::vector<PassTime> timings;  // valid after the frame's command buffer completed and timings() was called
   bool rebuilt_refraction = false;
+  bool rebuilt_sky_texture = false;
   bool rebuilt_ocean_spectrum = false;
 };
 

@@ -27,6 +27,8 @@ class SkyTexturePass {
   // when nothing reads the handle. Throws InputError for width or height outside [2, 4096].
   graph::ImageHandle add(graph::Graph& graph, const CookedSky& sky, std::uint32_t width = kSkyTextureWidth,
                          std::uint32_t height = kSkyTextureHeight);
+  // The same pass writing `target` (an RGBA16F image of any size >= 2 x 2, e.g. an import); returns its new version.
+  graph::ImageHandle write(graph::Graph& graph, graph::ImageHandle target, const CookedSky& sky);
 
   // Linear filtering, clamp to edge: what sample_sky() expects (the texel centres on the map's edges are exact).
   VkSampler sampler() const { return sampler_; }

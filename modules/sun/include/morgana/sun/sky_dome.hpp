@@ -1,20 +1,39 @@
 #pragma once
-// The part of the sky pass's dome (shaders/common/sky_dome.glsl) a camera sees: the cells the pass draws.
+// The part of the sky pass's dome (shaders/common/sky_dome.glsl) a camera sees, as the grid of dome columns and
+// rows the pass draws. Texel spacing where the sky bends fastest (within kDomeFineAzimuthDeg of the sun's azimuth
+// and kDomeFineElevationDeg of its elevation, and below kDomeFineHorizonDeg), every other texel elsewhere: there
+// the sky is smooth enough that skipping a texel moves the interpolated radiance by <= 1e-3 of the brightest sky
+// (measured over turbidity 1..10, sun -0.5..30 deg), and lavapipe's cost goes with the triangle count.
+#include <cstddef>
+
+#include <glm/vec3.hpp>
+
 #include "morgana/engine/camera.hpp"
 
 namespace morgana::sun {
 
-// Dome cells [first_column, first_column + column_count) x [first_row, first_row + row_count); a cell spans
-// dome columns k, k + 1 and rows r, r + 1. first_column is in [0, period); column_count <= period.
-struct DomeCells {
+inline constexpr double kDomeFineAzimuthDeg = 12.0;    // at the horizon; widened by 1 / cos(sun elevation)
+inline constexpr double kDomeFineElevationDeg = 12.0;
+inline constexpr double kDomeFineHorizonDeg = 10.0;
+
+// Grid columns first_column .. first_column + column_count - 1 and rows first_row .. first_row + row_count - 1,
+// mapped to dome columns and rows by sky_dome_grid_column / sky_dome_grid_row (shaders/common/sky_dome.glsl).
+struct DomeGrid {
+  int texture_columns = 0, texture_rows = 0;
   int first_column = 0, column_count = 0;
-  int first_row = -2, row_count = 0;
-  int count() const { return column_count * row_count; }
+  int fine_columns = 1;  // odd
+  int first_row = 0, row_count = 0;
+  glm::ivec3 row_windows{0};  // horizon, sun low, sun high (even)
+  std::size_t cells() const {
+    return column_count < 2 || row_count < 2 ? 0 : std::size_t(column_count - 1) * std::size_t(row_count - 1);
+  }
+  int column(int i) const;  // dome column of grid column first_column + i
+  int row(int j) const;     // dome row of grid row first_row + j
 };
 
-// Every cell that a view ray of `camera` can fall in (a cell of margin on each side). texture_columns/rows: the
-// sky texture's size; sun_azimuth (rad, clockwise from north); sea_horizon: apparent altitude (rad).
-DomeCells visible_dome_cells(const CameraGpu& camera, double sun_azimuth, double sea_horizon, int texture_columns,
-                             int texture_rows);
+// The grid whose cells hold every view ray of `camera`. sun_azimuth (rad, clockwise from north) and sun_elevation
+// (rad) place the fine window; sea_horizon: apparent altitude (rad); texture_columns/rows: the sky texture's size.
+DomeGrid visible_dome_grid(const CameraGpu& camera, double sun_azimuth, double sun_elevation, double sea_horizon,
+                           int texture_columns, int texture_rows);
 
 }  // namespace morgana::sun

@@ -1,8 +1,11 @@
 #pragma once
 // The sky and sun passes (issue 5) as render-graph passes.
 //   sun.sky  full screen: the sky texture's radiance at each view direction, interpolated over a mesh of its texel
-//            centres (the dome, sky_dome.hpp; or one bilinear sample per pixel), alpha 1 = sky; below the green
-//            band's sea horizon alpha 0 (the ocean's) with the horizon's sky as a defined colour.
+//            centres (the dome, sky_dome.hpp), alpha 1 = sky; below the green band's sea horizon alpha 0 (the
+//            ocean's) with the horizon's sky as a defined colour. Views whose dome has more than kDomeMaxCells
+//            cells (wide angles) take one bilinear sample per pixel instead: on lavapipe a triangle costs about as
+//            much as a texture sample on 200 pixels (measured: 4.3 ms for a 2.6k-cell dome, 8.9 ms for the
+//            per-pixel pass, 1280x720).
 //   sun.disc only inside the screen rectangle bounding the sun's apparent images: per band the refraction-table
 //            lookup -> true direction -> inside the disc? -> Hosek-Wilkie 2013 solar radiance x limb darkening x
 //            Beer-Lambert extinction along the bent ray (sun_bands.hpp) -> CIE weights to linear sRGB, added to the
@@ -25,12 +28,17 @@ class Context;
 
 namespace morgana::sun {
 
+inline constexpr std::size_t kDomeMaxCells = 4500;
+
+// How sun.sky reads the sky texture: `automatic` takes the dome unless it has more than kDomeMaxCells cells.
+enum class SkyShading { automatic, dome, per_pixel };
+
 struct SunFrame {
   CameraGpu camera;              // camera.position.w: pixel angular size (rad), as Camera::gpu() fills it
   double sun_elevation = 0.0;    // rad, true (unrefracted), [-pi/2, pi/2]
   double sun_azimuth = 0.0;      // rad, clockwise from north
   double turbidity = 3.0;        // [1, 10], the sky's
-  bool per_pixel_sky = false;    // sun.sky samples the sky texture per pixel instead of interpolating the dome
+  SkyShading sky_shading = SkyShading::automatic;
 };
 
 class SunPass {
