@@ -176,7 +176,6 @@ graph::ImageHandle SunPass::add(graph::Graph& graph, graph::ImageHandle sky_text
         DiscPush push = disc_push;
         push.rect = glm::vec4(std::max(0.0, std::floor(rect.u0 * w) - 2.0) / w, std::max(0.0, std::floor(rect.v0 * h) - 2.0) / h,
                               std::min(w, std::ceil(rect.u1 * w) + 2.0) / w, std::min(h, std::ceil(rect.v1 * h) + 2.0) / h);
-        if (getenv("TINY")) push.rect = glm::vec4(push.rect.x, push.rect.y, push.rect.x + 1.0 / w, push.rect.y + 1.0 / h);
         bind(cmd, disc_pipeline_, {table_buffer(), table_texture()}, &push, sizeof(push));
         vkCmdDraw(cmd, 6, 1, 0, 0);
         vkCmdEndRendering(cmd);
