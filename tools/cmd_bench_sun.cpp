@@ -13,7 +13,9 @@
 #include "morgana/atmosphere/profiles.hpp"
 #include "morgana/engine/context.hpp"
 #include "morgana/engine/error.hpp"
+#include "morgana/sky/sky_texture.hpp"
 #include "morgana/sun/offline.hpp"
+#include "morgana/sun/sky_dome.hpp"
 
 namespace {
 using morgana::cli::median;
@@ -40,6 +42,7 @@ void run(const Options& o) {
   settings.observer_height_m = profile.default_observer_height_m;
   const atmosphere::RefractionTable table = atmosphere::build_refraction_table(profile, settings);
   std::map<std::string, std::vector<double>> times;
+  std::size_t dome_cells = 0;
   {
     sun::SunPass pass(*ctx);
     pass.set_table(table);
@@ -55,6 +58,9 @@ void run(const Options& o) {
     camera.height_px = o.height;
     GpuTimer timer(*ctx);
     sun::SunFrame frame{camera.gpu(), elevation, glm::radians(270.0), 3.0};
+    dome_cells = sun::visible_dome_grid(frame.camera, frame.sun_azimuth, elevation,
+                                        table.sea_horizon[sun::green_band(table.bands_nm)],
+                                        int(sky::kSkyTextureWidth), int(sky::kSkyTextureHeight)).cells();
     frame.sky_shading = o.sky == "dome" ? sun::SkyShading::dome
                       : o.sky == "per-pixel" ? sun::SkyShading::per_pixel : sun::SkyShading::automatic;
     for (int f = 0; f < 3 + o.frames; ++f) {
@@ -73,8 +79,11 @@ void run(const Options& o) {
   j["sun_elevation_deg"] = o.elevation_deg;
   j["fov_deg"] = o.fov_deg;
   j["sky"] = o.sky;
-  j["sky_pass_median_ms"] = median(times["sun.sky"]);
-  j["sun_pass_median_ms"] = median(times["sun.disc"]);
+  j["dome_cells"] = dome_cells;
+  // One pass since the disc joined the sky's rendering: its time is the pair's (kept under both keys).
+  const std::vector<double>& pass = times.count("sun.sky+disc") ? times["sun.sky+disc"] : times["sun.sky"];
+  j["sky_pass_median_ms"] = median(pass);
+  j["sun_pass_median_ms"] = median(pass);
   j["sky_plus_sun_median_ms"] = median(times["frame"]);
   std::cout << j.dump(2) << "\n";
 }

@@ -6,7 +6,9 @@
 // Columns: column k is the azimuth pi k / (columns - 1) from the sun's; 2 (columns - 1) columns make the full
 // circle and column k reads the folded texel column (the map is mirror-symmetric about the sun's vertical).
 // Rows: row r >= 0 is texel row r; row -1 is the sea horizon (or the horizon, if the sea horizon is above it)
-// and row -2 the nadir. Below row 0 the colour is row 0's, the sky's defined value below the horizon.
+// and row -2 the skirt's foot, just below the lowest view ray (not the nadir: a triangle reaching behind the eye
+// is clipped into one that spans the whole screen, which lavapipe bins into every tile). Below row 0 the colour
+// is row 0's, the sky's defined value below the horizon.
 
 int sky_dome_period(int columns) { return 2 * (columns - 1); }
 
@@ -22,9 +24,10 @@ int sky_dome_texel_column(int column, int columns) {
     return turn < columns ? turn : period - turn;
 }
 
-// Elevation (rad) of dome row `row` in [-2, rows - 1]; sea_horizon: apparent altitude of the sea horizon (rad).
-real sky_dome_row_elevation(int row, real sea_horizon, int rows) {
-    if (row <= -2) return -0.5 * HOSEK_WILKIE_PI;
+// Elevation (rad) of dome row `row` in [-2, rows - 1]; sea_horizon: apparent altitude of the sea horizon, skirt:
+// elevation of the skirt's foot (rad, below both the sea horizon and the horizon).
+real sky_dome_row_elevation(int row, real sea_horizon, real skirt, int rows) {
+    if (row <= -2) return skirt;
     if (row == -1) return min(sea_horizon, 0.0);
     return sky_texture_angles(vec2(0.0, real(row) / real(rows - 1))).x;
 }

@@ -6,6 +6,7 @@ layout(push_constant) uniform SkyDomePush {
   vec4 sun;
   ivec4 grid;
   ivec4 windows;
+  vec4 skirt;
 } pc;
 
 layout(location = 0) in vec4 radiance_height;

@@ -36,8 +36,9 @@ struct SkyDomePush {
   glm::vec4 sun;     // xy: unit horizontal vector towards the sun; z: sea horizon (rad); w: its sine
   glm::ivec4 grid;     // DomeGrid: column count, first column, fine columns, first row
   glm::ivec4 windows;  // xyz: DomeGrid::row_windows
+  glm::vec4 skirt;     // x: DomeGrid::skirt
 };
-static_assert(sizeof(SkyDomePush) == 112);
+static_assert(sizeof(SkyDomePush) == 128);  // the push-constant size every Vulkan device has
 
 struct DiscPush {
   CameraGpu camera;

@@ -30,6 +30,9 @@ int DomeGrid::column(int i) const {
   return glsl::sky_dome_grid_column(first_column + i, fine_columns, texture_columns);
 }
 int DomeGrid::row(int j) const { return glsl::sky_dome_grid_row(first_row + j, row_windows, texture_rows); }
+double DomeGrid::row_elevation(int j) const {
+  return glsl::sky_dome_row_elevation(row(j), sea_horizon, skirt, texture_rows);
+}
 
 DomeGrid visible_dome_grid(const CameraGpu& camera, double sun_azimuth, double sun_elevation, double sea_horizon,
                            int texture_columns, int texture_rows) {
@@ -39,6 +42,8 @@ DomeGrid visible_dome_grid(const CameraGpu& camera, double sun_azimuth, double s
   DomeGrid grid;
   grid.texture_columns = texture_columns;
   grid.texture_rows = texture_rows;
+  grid.sea_horizon = sea_horizon;
+  grid.skirt = std::max(std::min({view.elevation_min, sea_horizon, 0.0}) - glm::radians(1.0), -0.5 * M_PI);
 
   // Columns: fine within the window about the sun's azimuth (wider for a high sun: the same arc spans more
   // azimuth), a cell of margin each side of the view.
@@ -60,10 +65,12 @@ DomeGrid visible_dome_grid(const CameraGpu& camera, double sun_azimuth, double s
   grid.first_column = first;
   grid.column_count = last - first + 1;
 
-  // Rows: fine below kDomeFineHorizonDeg and within kDomeFineElevationDeg of the sun.
+  // Rows: fine below kDomeFineHorizonDeg and within kDomeFineElevationDeg of a high sun (a low sun's glow is
+  // served by every other row above the horizon window: <= 8.3e-4).
   const int horizon = even_row(glm::radians(kDomeFineHorizonDeg), texture_rows, true);
-  int sun_low = even_row(sun_elevation - glm::radians(kDomeFineElevationDeg), texture_rows, false);
-  int sun_high = even_row(sun_elevation + glm::radians(kDomeFineElevationDeg), texture_rows, true);
+  const bool sun_window = sun_elevation >= glm::radians(kDomeSunWindowFromDeg);
+  int sun_low = sun_window ? even_row(sun_elevation - glm::radians(kDomeFineElevationDeg), texture_rows, false) : 0;
+  int sun_high = sun_window ? even_row(sun_elevation + glm::radians(kDomeFineElevationDeg), texture_rows, true) : 0;
   sun_low = std::max(sun_low, horizon);
   sun_high = std::max(sun_high, sun_low);
   grid.row_windows = {horizon, sun_low, sun_high};

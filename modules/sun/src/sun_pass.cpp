@@ -135,18 +135,21 @@ graph::ImageHandle SunPass::add(graph::Graph& graph, graph::ImageHandle sky_text
                          (frame.sky_shading == SkyShading::automatic && dome.cells() > kDomeMaxCells);
   const SkyDomePush dome_push{frame.camera, glm::vec4(towards_sun, float(sea_horizon), float(std::sin(sea_horizon))),
                               glm::ivec4(dome.column_count, dome.first_column, dome.fine_columns, dome.first_row),
-                              glm::ivec4(dome.row_windows, 0)};
+                              glm::ivec4(dome.row_windows, 0), glm::vec4(float(dome.skirt), 0.0f, 0.0f, 0.0f)};
   const uint32_t dome_vertices = uint32_t(6 * dome.cells());
+  const ScreenRect disc = screen_rect(frame.camera, apparent_extent(frame));
+  const DiscPush disc_push{frame.camera, sun_argument(frame), glm::vec4(0.0f)};
   graph.add_pass(
-      "sun.sky", graph::PassKind::Graphics,
+      disc.empty() ? "sun.sky" : "sun.sky+disc", graph::PassKind::Graphics,
       [&](graph::PassBuilder& b) {
         b.read(sky_texture, per_pixel ? graph::Use::FragmentSampled : graph::Use::VertexSampled);
         hdr_target = b.write(hdr_target, graph::Use::ColorAttachment);
       },
-      [this, per_pixel, pixel_push, dome_push, dome_vertices, sky_texture, sky_sampler,
+      [this, per_pixel, pixel_push, dome_push, dome_vertices, sky_texture, sky_sampler, disc, disc_push,
        target = hdr_target](const graph::PassContext& pc) {
         VkCommandBuffer cmd = recording(pc).cmd;
-        begin_rendering(cmd, image(pc, target), nullptr);  // every pixel is written
+        const ImageRef& img = image(pc, target);
+        begin_rendering(cmd, img, nullptr);  // every pixel is written
         const Descriptor sky = Descriptor::sampled_image(image(pc, sky_texture).view, sky_sampler);
         if (per_pixel) {
           bind(cmd, sky_pipeline_, {sky}, &pixel_push, sizeof(pixel_push));
@@ -155,29 +158,18 @@ graph::ImageHandle SunPass::add(graph::Graph& graph, graph::ImageHandle sky_text
           bind(cmd, sky_dome_pipeline_, {sky}, &dome_push, sizeof(dome_push));
           vkCmdDraw(cmd, dome_vertices, 1, 0, 0);
         }
-        vkCmdEndRendering(cmd);
-      });
-
-  const ScreenRect rect = screen_rect(frame.camera, apparent_extent(frame));
-  if (rect.empty()) return hdr_target;
-  const DiscPush disc_push{frame.camera, sun_argument(frame), glm::vec4(0.0f)};
-  graph.add_pass(
-      "sun.disc", graph::PassKind::Graphics,
-      [&](graph::PassBuilder& b) {
-        hdr_target = b.write(b.read(hdr_target, graph::Use::ColorAttachment), graph::Use::ColorAttachment);
-      },
-      [this, disc_push, rect, target = hdr_target](const graph::PassContext& pc) {
-        VkCommandBuffer cmd = recording(pc).cmd;
-        const ImageRef& img = image(pc, target);
-        begin_rendering(cmd, img, nullptr);
-        // The rectangle, widened by 2 pixels for the anti-aliased edge and snapped to pixel edges, is all the pass
-        // rasterises.
-        const double w = img.extent.width, h = img.extent.height;
-        DiscPush push = disc_push;
-        push.rect = glm::vec4(std::max(0.0, std::floor(rect.u0 * w) - 2.0) / w, std::max(0.0, std::floor(rect.v0 * h) - 2.0) / h,
-                              std::min(w, std::ceil(rect.u1 * w) + 2.0) / w, std::min(h, std::ceil(rect.v1 * h) + 2.0) / h);
-        bind(cmd, disc_pipeline_, {table_buffer(), table_texture()}, &push, sizeof(push));
-        vkCmdDraw(cmd, 6, 1, 0, 0);
+        if (!disc.empty()) {
+          // The rectangle, widened by 2 pixels for the anti-aliased edge and snapped to pixel edges, is all the
+          // disc's quad covers.
+          const double w = img.extent.width, h = img.extent.height;
+          DiscPush push = disc_push;
+          push.rect = glm::vec4(std::max(0.0, std::floor(disc.u0 * w) - 2.0) / w,
+                                std::max(0.0, std::floor(disc.v0 * h) - 2.0) / h,
+                                std::min(w, std::ceil(disc.u1 * w) + 2.0) / w,
+                                std::min(h, std::ceil(disc.v1 * h) + 2.0) / h);
+          bind(cmd, disc_pipeline_, {table_buffer(), table_texture()}, &push, sizeof(push));
+          vkCmdDraw(cmd, 6, 1, 0, 0);
+        }
         vkCmdEndRendering(cmd);
       });
   return hdr_target;

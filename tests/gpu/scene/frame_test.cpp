@@ -65,10 +65,10 @@ TEST_F(Frame, NoSunPassWhenTheSunIsBelowTheSeaHorizonInEveryBand) {
   Scene s = morgana::scene::builtin_scene("default");
   s.sun.elevation_deg = 0.5;
   render(renderer, s, 64, 36);
-  EXPECT_TRUE(ran(renderer, "sun.disc"));
+  EXPECT_TRUE(ran(renderer, "sun.sky+disc"));
   s.sun.elevation_deg = -3.0;
   render(renderer, s, 64, 36);
-  EXPECT_FALSE(ran(renderer, "sun.disc"));
+  EXPECT_FALSE(ran(renderer, "sun.sky+disc"));
   EXPECT_TRUE(ran(renderer, "sun.sky"));
 }
 

@@ -21,7 +21,7 @@ TEST_P(SunGolden, MatchesGolden) {
   sun::SunPass pass(ctx);
   const GoldenCase& c = GetParam();
   const sun::OfflineFrame frame = test::render_scene(ctx, pass, c.scene);
-  EXPECT_NE(std::find(frame.executed_passes.begin(), frame.executed_passes.end(), "sun.disc"),
+  EXPECT_NE(std::find(frame.executed_passes.begin(), frame.executed_passes.end(), "sun.sky+disc"),
             frame.executed_passes.end());
   const auto result = test::compare_golden(std::string("sun_") + c.name, {frame.width, frame.height, sun::log_display(frame.rgba)});
   EXPECT_TRUE(result.passed) << result.message;

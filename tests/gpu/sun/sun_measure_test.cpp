@@ -27,7 +27,7 @@ std::vector<double> sun_only(Context& ctx, sun::SunPass& pass, const test::SunSc
   const sun::OfflineFrame with = renderer.render(pass, frame);
   frame.sun_elevation = glm::radians(-10.0);
   const sun::OfflineFrame without = renderer.render(pass, frame);
-  EXPECT_EQ(std::count(without.executed_passes.begin(), without.executed_passes.end(), "sun.disc"), 0);
+  EXPECT_EQ(std::count(without.executed_passes.begin(), without.executed_passes.end(), "sun.sky+disc"), 0);
   std::vector<double> out(with.rgba.size());
   for (size_t i = 0; i < out.size(); ++i) out[i] = double(with.rgba[i]) - double(without.rgba[i]);
   if (full) *full = with;
@@ -154,7 +154,7 @@ TEST_F(SunMeasure, FiniteFromZenithToBelowTheSeaHorizon) {
       scene.view_pitch_deg = std::max(e, -1.0);
       const sun::OfflineFrame frame = test::render_scene(ctx, pass, scene);
       for (float v : frame.rgba) ASSERT_TRUE(std::isfinite(v)) << profile << " at " << e << " deg";
-      rendered += std::count(frame.executed_passes.begin(), frame.executed_passes.end(), "sun.disc");
+      rendered += std::count(frame.executed_passes.begin(), frame.executed_passes.end(), "sun.sky+disc");
     }
     EXPECT_GT(rendered, 5) << profile;
   }

@@ -26,22 +26,23 @@ constexpr int kColumns = int(sky::kSkyTextureWidth), kRows = int(sky::kSkyTextur
 
 struct Lists {
   std::vector<int> columns, rows;
+  double low = 0.0, high = 0.0;  // rad: the lowest and highest rows' elevations
 };
 Lists lists(const sun::DomeGrid& grid) {
   Lists l;
   for (int i = 0; i < grid.column_count; ++i) l.columns.push_back(grid.column(i));
   for (int j = 0; j < grid.row_count; ++j) l.rows.push_back(grid.row(j));
+  l.low = grid.row_elevation(0);
+  l.high = grid.row_elevation(grid.row_count - 1);
   return l;
 }
 
 // Whether a view at (azimuth from the sun, elevation) lies in a cell of the grid.
-bool covered(const Lists& grid, double relative_azimuth, double elevation, double sea_horizon) {
+bool covered(const Lists& grid, double relative_azimuth, double elevation) {
   const double period = 2.0 * M_PI, step = d::sky_dome_column_azimuth(1, kColumns);
   const double first = grid.columns.front() * step, last = grid.columns.back() * step;
   const double azimuth = first + std::fmod(std::fmod(relative_azimuth - first, period) + period, period);
-  const double low = d::sky_dome_row_elevation(grid.rows.front(), sea_horizon, kRows);
-  const double high = d::sky_dome_row_elevation(grid.rows.back(), sea_horizon, kRows);
-  return azimuth <= last && low <= elevation && elevation <= high;
+  return azimuth <= last && grid.low <= elevation && elevation <= grid.high;
 }
 
 TEST(SkyDome, EveryPixelFallsInADrawnCell) {
@@ -74,7 +75,7 @@ TEST(SkyDome, EveryPixelFallsInADrawnCell) {
       for (int x = 0; x <= 40; ++x) {
         const glm::dvec3 ray = camera.ray({x / 40.0, y / 40.0});
         const double relative = std::atan2(ray.x, ray.y) - sun_azimuth;
-        ASSERT_TRUE(covered(grid, relative, std::asin(ray.z), sea_horizon))
+        ASSERT_TRUE(covered(grid, relative, std::asin(ray.z)))
             << "trial " << trial << " pixel " << x << "," << y << " pitch " << glm::degrees(camera.pitch)
             << " fov " << glm::degrees(camera.fov_y);
       }
@@ -97,15 +98,23 @@ TEST(SkyDome, FineNearTheSunAndTheHorizonCoarseElsewhere) {
     if (std::abs(azimuth) > glm::radians(sun::kDomeFineAzimuthDeg + 1.0)) EXPECT_EQ(spacing, 2) << glm::degrees(azimuth);
   }
   EXPECT_NE(std::count_if(grid.columns.begin(), grid.columns.end(), [](int k) { return k % 510 == 0; }), 0);
-  // Rows: the nadir, the sea horizon, then every texel row up to 12 degrees (horizon and sun windows).
+  // Rows: the skirt, the sea horizon, every texel row up to 2 degrees, then every other one (a sun at the horizon
+  // has no window of its own).
   EXPECT_EQ(grid.rows[0], -2);
   EXPECT_EQ(grid.rows[1], -1);
   for (std::size_t i = 2; i < grid.rows.size(); ++i)
-    if (d::sky_dome_row_elevation(grid.rows[i], -0.001, kRows) < glm::radians(sun::kDomeFineElevationDeg))
-      EXPECT_EQ(grid.rows[i], grid.rows[i - 1] + 1);
+    EXPECT_EQ(grid.rows[i] - grid.rows[i - 1], grid.rows[i] <= dome.row_windows.x ? 1 : 2) << grid.rows[i];
+  EXPECT_NEAR(glm::degrees(d::sky_dome_row_elevation(dome.row_windows.x, 0.0, 0.0, kRows)), sun::kDomeFineHorizonDeg, 0.3);
+  // A high sun's elevation gets every texel row.
+  Camera high = camera;
+  high.pitch = glm::radians(30.0);
+  const sun::DomeGrid high_dome = sun::visible_dome_grid(high.gpu(), 0.0, glm::radians(30.0), -0.001, kColumns, kRows);
+  for (int j = 1; j < high_dome.row_count; ++j)
+    if (std::abs(high_dome.row_elevation(j) - glm::radians(30.0)) < glm::radians(11.0))
+      EXPECT_EQ(high_dome.row(j) - high_dome.row(j - 1), 1) << high_dome.row(j);
   // 35.6 degrees of azimuth: 17 texel columns each side at 0.706 degrees, then every other one.
   EXPECT_NEAR(double(grid.columns.size()), 2 * 17 + 2 * 4 + 3, 3);
-  EXPECT_NEAR(double(dome.cells()), 44 * 48, 300);
+  EXPECT_NEAR(double(dome.cells()), 44 * 35, 150);
 }
 
 TEST(SkyDome, AHighViewAwayFromTheSunSkipsEveryOtherTexel) {

@@ -1,9 +1,10 @@
 #pragma once
 // The part of the sky pass's dome (shaders/common/sky_dome.glsl) a camera sees, as the grid of dome columns and
-// rows the pass draws. Texel spacing where the sky bends fastest (within kDomeFineAzimuthDeg of the sun's azimuth
-// and kDomeFineElevationDeg of its elevation, and below kDomeFineHorizonDeg), every other texel elsewhere: there
-// the sky is smooth enough that skipping a texel moves the interpolated radiance by <= 1e-3 of the brightest sky
-// (measured over turbidity 1..10, sun -0.5..30 deg), and lavapipe's cost goes with the triangle count.
+// rows the pass draws. Texel spacing where the sky bends fastest (columns within kDomeFineAzimuthDeg of the sun's
+// azimuth; rows below kDomeFineHorizonDeg, and within kDomeFineElevationDeg of a sun higher than
+// kDomeSunWindowFromDeg), every other texel elsewhere: there the sky is smooth enough that skipping a texel moves
+// the interpolated radiance by <= 1e-3 of the brightest sky (measured against the model over turbidity 1..10,
+// sun -0.5..30 deg), and lavapipe's cost goes with the triangle count (~1 us per cell at 720p).
 #include <cstddef>
 
 #include <glm/vec3.hpp>
@@ -14,7 +15,8 @@ namespace morgana::sun {
 
 inline constexpr double kDomeFineAzimuthDeg = 12.0;    // at the horizon; widened by 1 / cos(sun elevation)
 inline constexpr double kDomeFineElevationDeg = 12.0;
-inline constexpr double kDomeFineHorizonDeg = 10.0;
+inline constexpr double kDomeSunWindowFromDeg = 8.0;
+inline constexpr double kDomeFineHorizonDeg = 2.0;
 
 // Grid columns first_column .. first_column + column_count - 1 and rows first_row .. first_row + row_count - 1,
 // mapped to dome columns and rows by sky_dome_grid_column / sky_dome_grid_row (shaders/common/sky_dome.glsl).
@@ -24,11 +26,14 @@ struct DomeGrid {
   int fine_columns = 1;  // odd
   int first_row = 0, row_count = 0;
   glm::ivec3 row_windows{0};  // horizon, sun low, sun high (even)
+  double sea_horizon = 0.0;   // rad: row -1
+  double skirt = 0.0;         // rad: row -2, a degree below the lowest view ray (or the nadir)
   std::size_t cells() const {
     return column_count < 2 || row_count < 2 ? 0 : std::size_t(column_count - 1) * std::size_t(row_count - 1);
   }
   int column(int i) const;  // dome column of grid column first_column + i
   int row(int j) const;     // dome row of grid row first_row + j
+  double row_elevation(int j) const;
 };
 
 // The grid whose cells hold every view ray of `camera`. sun_azimuth (rad, clockwise from north) and sun_elevation

@@ -1,15 +1,16 @@
 #pragma once
 // The sky and sun passes (issue 5) as render-graph passes.
-//   sun.sky  full screen: the sky texture's radiance at each view direction, interpolated over a mesh of its texel
-//            centres (the dome, sky_dome.hpp), alpha 1 = sky; below the green band's sea horizon alpha 0 (the
-//            ocean's) with the horizon's sky as a defined colour. Views whose dome has more than kDomeMaxCells
-//            cells (wide angles) take one bilinear sample per pixel instead: on lavapipe a triangle costs about as
-//            much as a texture sample on 200 pixels (measured: 4.3 ms for a 2.6k-cell dome, 8.9 ms for the
-//            per-pixel pass, 1280x720).
-//   sun.disc only inside the screen rectangle bounding the sun's apparent images: per band the refraction-table
-//            lookup -> true direction -> inside the disc? -> Hosek-Wilkie 2013 solar radiance x limb darkening x
-//            Beer-Lambert extinction along the bent ray (sun_bands.hpp) -> CIE weights to linear sRGB, added to the
-//            target. Not added at all when no band images the disc or the rectangle is off screen.
+// One graph pass, "sun.sky" or, when the sun's disc is drawn too, "sun.sky+disc" (one rendering: on lavapipe a
+// pass boundary costs ~0.4 ms).
+//   sky   full screen: the sky texture's radiance at each view direction, interpolated over a mesh of its texel
+//         centres (the dome, sky_dome.hpp), alpha 1 = sky; below the green band's sea horizon alpha 0 (the
+//         ocean's) with the horizon's sky as a defined colour. Views whose dome has more than kDomeMaxCells cells
+//         (wide angles) take one bilinear sample per pixel instead: on lavapipe a dome cell costs ~1 us and a
+//         texture sample per pixel ~9 ms at 1280x720 (`morgana bench sun --sky dome|per-pixel`).
+//   disc  only inside the screen rectangle bounding the sun's apparent images: per band the refraction-table
+//         lookup -> true direction -> inside the disc? -> Hosek-Wilkie 2013 solar radiance x limb darkening x
+//         Beer-Lambert extinction along the bent ray (sun_bands.hpp) -> CIE weights to linear sRGB, added to the
+//         target. Not drawn at all when no band images the disc or the rectangle is off screen.
 #include <glm/vec4.hpp>
 #include <memory>
 #include <vector>
@@ -28,7 +29,7 @@ class Context;
 
 namespace morgana::sun {
 
-inline constexpr std::size_t kDomeMaxCells = 4500;
+inline constexpr std::size_t kDomeMaxCells = 6000;  // measured parity with the per-pixel pass: ~6-7k cells
 
 // How sun.sky reads the sky texture: `automatic` takes the dome unless it has more than kDomeMaxCells cells.
 enum class SkyShading { automatic, dome, per_pixel };
@@ -58,7 +59,7 @@ class SunPass {
   // The bounding box of the sun's apparent images (the sun pass's work area; the ocean's glitter can use it).
   ApparentBox apparent_extent(const SunFrame& frame) const;
 
-  // Adds sun.sky and (when visible on screen) sun.disc. sky_texture: the sky module's RGBA16F texture (sampled with
+  // Adds "sun.sky" (with the disc, when visible on screen: "sun.sky+disc"). sky_texture: the sky module's RGBA16F texture (sampled with
   // sky_sampler, linear + clamp), hdr_target: RGBA16F colour attachment. Returns the new version of hdr_target.
   // A change of turbidity rewrites the band block (like set_table, after the queue is idle).
   graph::ImageHandle add(graph::Graph& graph, graph::ImageHandle sky_texture, VkSampler sky_sampler,
