@@ -3,8 +3,8 @@
 // rows the pass draws. Texel spacing where the sky bends fastest (columns within kDomeFineAzimuthDeg of the sun's
 // azimuth; rows below kDomeFineHorizonDeg, and within kDomeFineElevationDeg of a sun higher than
 // kDomeSunWindowFromDeg), every other texel elsewhere: there the sky is smooth enough that skipping a texel moves
-// the interpolated radiance by <= 1e-3 of the brightest sky (measured against the model over turbidity 1..10,
-// sun -0.5..30 deg), and lavapipe's cost goes with the triangle count (~1 us per cell at 720p).
+// the interpolated radiance by <= 1.5e-3 of the brightest sky, the texture's own error (measured against the model
+// over turbidity 1..10, sun -0.5..30 deg), and lavapipe's cost goes with the cell count (~1 us a cell at 720p).
 #include <cstddef>
 
 #include <glm/vec3.hpp>
@@ -13,7 +13,7 @@
 
 namespace morgana::sun {
 
-inline constexpr double kDomeFineAzimuthDeg = 12.0;    // at the horizon; widened by 1 / cos(sun elevation)
+inline constexpr double kDomeFineAzimuthDeg = 5.0;  // at the horizon; widened by 1 / cos(sun elevation)
 inline constexpr double kDomeFineElevationDeg = 12.0;
 inline constexpr double kDomeSunWindowFromDeg = 8.0;
 inline constexpr double kDomeFineHorizonDeg = 2.0;
