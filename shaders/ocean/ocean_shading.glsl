@@ -49,8 +49,10 @@ vec3 ocean_shade(vec2 sea_xy, vec3 view_in, vec2 geometry, float foam, vec2 sea_
 
   // Sun (eq. 3.14 integrated over the refracted sun's image, row by row through the refraction table). The
   // reflected ray reaches the observer's height about 2 d further on, where the sun stands 2 d / R higher.
-  vec3 sun = vec3(0.0);
-  if (surface.sun_image.w > 0.5) {
+  // No branch on the uniform "any image" flag: lavapipe re-optimises a shader at every draw for each uniform that
+  // decides a branch or a loop (measured: ~5 ms a frame here); the flag zeroes the tap count instead.
+  vec3 sun;
+  {
     float sun_horizontal_length = length(surface.sun_direction.xy);
     vec2 sun_horizontal = sun_horizontal_length > 1e-6 ? surface.sun_direction.xy / sun_horizontal_length
                                                        : vec2(0.0, 1.0);
@@ -69,7 +71,7 @@ vec3 ocean_shade(vec2 sea_xy, vec3 view_in, vec2 geometry, float foam, vec2 sea_
                 + abs(ocean_facet_slope_rate(v_t, l, along_row)) * surface.sun_optical_depth.w;
     vec2 reach_sq = sigma_sq + extent * extent;
     float mahalanobis = slope_centre.x * slope_centre.x / reach_sq.x + slope_centre.y * slope_centre.y / reach_sq.y;
-    int taps = (mahalanobis < 60.0 && l.z > 0.0) ? sun_taps : 0;
+    int taps = sun_taps * int(surface.sun_image.w > 0.5) * int(mahalanobis < 60.0) * int(l.z > 0.0);
     vec3 rows = vec3(0.0);
     for (int k = 0; k < taps; ++k) {
       float apparent, weight, half_width;
