@@ -82,7 +82,7 @@ vec3 ocean_shade(vec2 sea_xy, vec3 view_in, vec2 geometry, float foam, vec2 sea_
       ocean_row_direction(apparent - bending, sun_horizontal, to_tangent, lk, dk);
       rows += radiance * (weight * ocean_sun_row(v_t, lk, dk, sigma_sq, half_width));
     }
-    sun = ocean_sun_factor(v_t, l, sigma_sq) * rows;
+    sun = taps > 0 ? ocean_sun_factor(v_t, l, sigma_sq) * rows : vec3(0.0);  // no image: nothing, never 0 x inf
   }
 
   // Whitecaps: a diffuse white lit by the sky and the sun.
