@@ -1,6 +1,6 @@
 #version 450
-// The sun pass's quad: only the pixels of the rectangle bounding the sun's images are rasterised (lavapipe shades
-// a scissored full-screen triangle's whole screen, measured: ~1.5 ms at 720p for the disc shader).
+// The disc's quad: only the pixels of the rectangle bounding the sun's images are rasterised, inside the sky's
+// rendering (no scissor to set and restore there).
 layout(push_constant) uniform DiscPush {
   layout(offset = 80) vec4 rect;  // u0, v0, u1, v1 of the rectangle (uv in [0, 1], v = 0 at the top row)
 } pc;
