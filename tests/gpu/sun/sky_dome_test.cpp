@@ -81,4 +81,24 @@ TEST_F(SkyDome, MatchesPerPixelSampling) {
   }
 }
 
+
+TEST_F(SkyDome, NonFiniteCameraOrSunIsAnInputError) {
+  test::SunScene scene;
+  sun::SunPass pass(ctx);
+  pass.set_table(*test::scene_table(scene));
+  sun::OfflineRenderer renderer(ctx, 16, 16);
+  renderer.set_sky(sky::cook(3.0, 0.1, 0.1));
+  const sun::SunFrame good = test::scene_frame(test::scene_camera(pass, scene), scene);
+  sun::SunFrame bad = good;
+  bad.camera.forward.x = NAN;
+  EXPECT_THROW(renderer.render(pass, bad), InputError);
+  bad = good;
+  bad.camera.up = glm::vec4(0.0f);
+  EXPECT_THROW(renderer.render(pass, bad), InputError);
+  bad = good;
+  bad.sun_azimuth = NAN;
+  EXPECT_THROW(renderer.render(pass, bad), InputError);
+  EXPECT_NO_THROW(renderer.render(pass, good));
+}
+
 }  // namespace
