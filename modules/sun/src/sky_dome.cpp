@@ -10,16 +10,21 @@
 namespace morgana::sun {
 namespace {
 
+// The fractional texel row of elevation e (>= 0): the sky texture's own map.
+double texel_row(double elevation, int rows) {
+  return (rows - 1) * glsl::sky_texture_param(std::min(elevation, 0.5 * M_PI), 0.0).y;
+}
+
 // The dome row whose cell (row, row + 1) holds elevation e.
 int row_of(double elevation, double sea_horizon, int rows) {
   if (elevation < std::min(sea_horizon, 0.0)) return -2;
   if (elevation < 0.0) return -1;
-  return std::min(int(std::floor((rows - 1) * std::sqrt(elevation / (0.5 * M_PI)))), rows - 2);
+  return std::min(int(std::floor(texel_row(elevation, rows))), rows - 2);
 }
 
 // The even row at or above (up) / below (down) elevation e.
 int even_row(double elevation, int rows, bool up) {
-  const double exact = (rows - 1) * std::sqrt(std::clamp(elevation, 0.0, 0.5 * M_PI) / (0.5 * M_PI));
+  const double exact = texel_row(elevation, rows);
   const int row = up ? int(std::ceil(exact)) : int(std::floor(exact));
   return std::clamp(up ? row + (row & 1) : row - (row & 1), 0, rows - 2);
 }
