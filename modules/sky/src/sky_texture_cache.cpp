@@ -25,8 +25,11 @@ graph::ImageHandle SkyTextureCache::add(graph::Graph& graph, const CookedSky& sk
   rewritten_ = !held_ || std::memcmp(&*held_, &push, sizeof push) != 0;
   const graph::ImageDesc desc{kSkyTextureWidth, kSkyTextureHeight, uint32_t(kSkyTextureFormat)};
   handle_ = graph.import_image("sky_texture", desc, rewritten_ ? kStale : kHeld, kHeld);
-  held_ = push;
-  return rewritten_ ? pass_.write(graph, handle_, sky) : handle_;
+  if (!rewritten_) return handle_;
+  // Held from when the pass is recorded: a graph given up before that (an error later in the frame) rewrites it
+  // the next time.
+  held_.reset();
+  return pass_.write(graph, handle_, sky, [this, push] { held_ = push; });
 }
 
 void SkyTextureCache::bind(Executor& executor) const { executor.bind(handle_, texture_.ref); }

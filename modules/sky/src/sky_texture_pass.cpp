@@ -29,15 +29,17 @@ graph::ImageHandle SkyTexturePass::add(graph::Graph& g, const CookedSky& sky, ui
   return write(g, g.create_image("sky_texture", {width, height, uint32_t(kSkyTextureFormat)}), sky);
 }
 
-graph::ImageHandle SkyTexturePass::write(graph::Graph& g, graph::ImageHandle texture, const CookedSky& sky) {
+graph::ImageHandle SkyTexturePass::write(graph::Graph& g, graph::ImageHandle texture, const CookedSky& sky,
+                                         std::function<void()> recorded) {
   const SkyTexturePush push = sky_texture_push(sky);
   g.add_pass("sky_texture", graph::PassKind::Compute,
              [&](graph::PassBuilder& b) { texture = b.write(texture, graph::Use::ComputeStorage); },
-             [this, push, texture](const graph::PassContext& pc) {
+             [this, push, texture, recorded = std::move(recorded)](const graph::PassContext& pc) {
                VkCommandBuffer cmd = recording(pc).cmd;
                const ImageRef& target = image(pc, texture);
                bind(cmd, pipeline_, {Descriptor::storage_image(target.view)}, &push, sizeof push);
                vkCmdDispatch(cmd, groups(target.extent.width, kGroupWidth), target.extent.height, 1);
+               if (recorded) recorded();
              });
   return texture;
 }

@@ -5,6 +5,7 @@
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
+#include <functional>
 
 #include "morgana/engine/graph.hpp"
 #include "morgana/engine/pipeline.hpp"
@@ -28,7 +29,9 @@ class SkyTexturePass {
   graph::ImageHandle add(graph::Graph& graph, const CookedSky& sky, std::uint32_t width = kSkyTextureWidth,
                          std::uint32_t height = kSkyTextureHeight);
   // The same pass writing `target` (an RGBA16F image of any size >= 2 x 2, e.g. an import); returns its new version.
-  graph::ImageHandle write(graph::Graph& graph, graph::ImageHandle target, const CookedSky& sky);
+  // `recorded`, if given, runs when the pass has been recorded.
+  graph::ImageHandle write(graph::Graph& graph, graph::ImageHandle target, const CookedSky& sky,
+                           std::function<void()> recorded = {});
 
   // Linear filtering, clamp to edge: what sample_sky() expects (the texel centres on the map's edges are exact).
   VkSampler sampler() const { return sampler_; }
