@@ -199,7 +199,8 @@ void Executor::execute(VkCommandBuffer cmd, const graph::Graph& graph, const gra
   record_barriers(cmd, plan, plan.final_barriers, rec);
 }
 
-void begin_rendering(VkCommandBuffer cmd, const ImageRef& color, const float* clear_rgba, const ImageRef* depth) {
+void begin_rendering(VkCommandBuffer cmd, const ImageRef& color, const float* clear_rgba, const ImageRef* depth,
+                     const float* clear_depth) {
   VkRenderingAttachmentInfo color_att{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   color_att.imageView = color.view;
   color_att.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
@@ -210,9 +211,9 @@ void begin_rendering(VkCommandBuffer cmd, const ImageRef& color, const float* cl
   if (depth) {
     depth_att.imageView = depth->view;
     depth_att.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
-    depth_att.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    depth_att.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-    depth_att.clearValue.depthStencil = {1.0f, 0};
+    depth_att.loadOp = clear_depth ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
+    depth_att.storeOp = VK_ATTACHMENT_STORE_OP_STORE;  // the host may read the sea's depth
+    if (clear_depth) depth_att.clearValue.depthStencil = {*clear_depth, 0};
   }
   VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
   info.renderArea = {{0, 0}, color.extent};

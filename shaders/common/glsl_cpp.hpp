@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <glm/glm.hpp>
 
+#include "morgana/engine/camera.hpp"
+
 // The parameter qualifiers of the subset (glsl_prelude.glsl gives their GLSL meaning).
 #define IN(T) const T&
 #define OUT(T) T&
@@ -29,6 +31,7 @@ using vec3 = glm::dvec3;
 using vec4 = glm::dvec4;
 using mat3 = glm::dmat3;
 namespace {
+#include "common/camera.glsl"
 #include "common/hosek_wilkie.glsl"
 #include "common/hosek_wilkie_sun.glsl"
 #include "common/refraction_table.glsl"
@@ -41,6 +44,11 @@ namespace {
 #include "common/ocean_surface.glsl"
 #include "common/tonemap.glsl"
 }  // namespace
+
+// The float block the host uploads, widened for the shared camera formulas.
+inline CameraGpu camera_gpu(const morgana::CameraGpu& c) {
+  return {vec4(c.right), vec4(c.up), vec4(c.centre_ray), vec4(c.position)};
+}
 }  // namespace morgana::glsl
 
 namespace morgana::glsl_f32 {

@@ -17,7 +17,7 @@ const float sun_lobe_half_span_per_step = 500.0;  // 0.5 / sun_lobe_step
 const float sun_lobe_cutoff = 60.0;
 
 // sea_dx, sea_dy: world-space derivatives of the sea point across the footprint (the columns of J).
-vec3 ocean_shade(vec2 sea_xy, vec3 view_in, vec2 geometry, float foam, vec2 sea_dx, vec2 sea_dy) {
+vec3 ocean_shade(vec2 sea_offset, vec3 view_in, vec2 geometry, float foam, vec2 sea_dx, vec2 sea_dy) {
   vec3 v = normalize(view_in);
   vec2 wind_along = surface.wind.xy, wind_across = vec2(-surface.wind.y, surface.wind.x);
   float footprint_along = ocean_footprint_length(sea_dx, sea_dy, wind_along);
@@ -28,7 +28,7 @@ vec3 ocean_shade(vec2 sea_xy, vec3 view_in, vec2 geometry, float foam, vec2 sea_
   int cascades = ocean_cascade_count();
   for (int c = 0; c < cascades; ++c) {
     float w_along = cascade_weight(c, footprint_along), w_across = cascade_weight(c, footprint_across);
-    vec4 s = textureLod(ocean_field, vec3(sea_xy / surface.patch_m[c], float(2 * c + 1)), 0.0);
+    vec4 s = textureLod(ocean_field, vec3(cascade_uv(c, sea_offset), float(2 * c + 1)), 0.0);
     slope_wind += vec2(w_along * dot(s.xy, wind_along), w_across * dot(s.xy, wind_across));
     choppy += sqrt(w_along * w_across) * s.zw;
     sigma_sq += vec2(ocean_filtered_variance(surface.resolved_along[c], w_along),

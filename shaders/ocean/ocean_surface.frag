@@ -17,12 +17,12 @@
 
 #include "ocean/ocean_shading.glsl"
 
-layout(location = 0) in vec2 sea_xy;
+layout(location = 0) in vec2 sea_offset;
 layout(location = 1) in vec3 view_in;
 layout(location = 2) in vec2 geometry;
 layout(location = 3) in float foam;
 layout(location = 0) out vec4 out_colour;
 
 void main() {
-  out_colour = vec4(ocean_shade(sea_xy, view_in, geometry, foam, dFdx(sea_xy), dFdy(sea_xy)), 0.0);
+  out_colour = vec4(ocean_shade(sea_offset, view_in, geometry, foam, dFdx(sea_offset), dFdy(sea_offset)), 0.0);
 }

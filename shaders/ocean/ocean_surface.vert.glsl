@@ -16,7 +16,7 @@
 layout(location = 0) out vec3 out_radiance;
 #else
 
-layout(location = 0) out vec2 out_sea_xy;    // the undisplaced sea point (world x, y; m): the waves' coordinate
+layout(location = 0) out vec2 out_sea_offset;  // the undisplaced sea point from the point under the eye (m)
 layout(location = 1) out vec3 out_view;      // unit vector from the sea point to the eye, in the sea's local frame
 layout(location = 2) out vec2 out_geometry;  // x: bending of the ray |apparent| - |elevation at sea| (rad); y: distance (m)
 layout(location = 3) out float out_foam;     // whitecap coverage
@@ -40,7 +40,7 @@ void main() {
   float h0 = surface.grid.w;
   float mean_tangent = max(0.5 * (tan(-apparent) + tan(-elevation)), h0 / 2e6);  // d <= 2000 km (ducts)
   float distance = h0 / mean_tangent;
-  vec2 sea_xy = surface.camera.position.xy + horizontal * distance;
+  vec2 sea_offset = horizontal * distance;
   // Along-view length of a grid cell on the sea, |dd/d(apparent)| x cell angle (d^2 / h0 at small angles).
   float cos_apparent = cos(apparent);
   float cell = h0 * surface.grid.z / max(mean_tangent * mean_tangent * cos_apparent * cos_apparent, 1e-30);
@@ -52,7 +52,7 @@ void main() {
   int cascades = ocean_cascade_count();
   for (int c = 0; c < cascades; ++c) {
     float w = cascade_weight(c, cell);
-    vec3 coord = vec3(sea_xy / surface.patch_m[c], float(2 * c));
+    vec3 coord = vec3(cascade_uv(c, sea_offset), float(2 * c));
     vec4 d = textureLod(ocean_field, coord, 0.0);
     displacement += w * d.xyz;
     choppy_xy += w * d.w;
@@ -69,19 +69,17 @@ void main() {
   vec3 eye = surface.camera.position.xyz;
   vec3 position = eye + vec3(horizontal * distance, distance * tan(apparent)) + displacement;
   vec3 relative = position - eye;
-  float depth = dot(relative, surface.camera.forward.xyz);
-  vec3 right = surface.camera.right.xyz, up = surface.camera.up.xyz;
-  gl_Position = vec4(dot(relative, right) / dot(right, right), -dot(relative, up) / dot(up, up),
-                     depth - surface.horizon.z, depth);  // depth buffer = 1 - near / view depth
+  vec3 clip = camera_project(surface.camera, relative);
+  gl_Position = vec4(clip.xy, surface.depth.x * clip.z + surface.depth.y, clip.z);  // the host's depth convention
 
   vec3 view = vec3(-horizontal * cos(elevation), -sin(elevation));
   vec2 geometry = vec2(elevation - apparent, distance);
 #ifdef OCEAN_VERTEX_LIGHTING
   // The footprint is the grid cell's: along the view and across it.
-  out_radiance = ocean_shade(sea_xy, view, geometry, foam, horizontal * cell,
+  out_radiance = ocean_shade(sea_offset, view, geometry, foam, horizontal * cell,
                              vec2(horizontal.y, -horizontal.x) * distance * surface.grid.z);
 #else
-  out_sea_xy = sea_xy;
+  out_sea_offset = sea_offset;
   out_view = view;
   out_geometry = geometry;
   out_foam = foam;

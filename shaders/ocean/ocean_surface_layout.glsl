@@ -15,7 +15,7 @@ struct OceanSurfaceUniforms {
   vec4 wind;              // xy: downwind unit vector; z: choppiness; w: Jacobian below which waves break (foam)
   vec4 grid;              // x: columns, y: rows, z: cell angular size (rad), w: observer height (m)
   vec4 grid_uv;           // xy: uv of vertex (0, 0); zw: uv step per column / row
-  vec4 horizon;           // x: sea horizon (apparent altitude, rad); y: Earth radius (m); z: near plane (m)
+  vec4 horizon;           // x: sea horizon (apparent altitude, rad); y: Earth radius (m)
   vec4 axis_start;        // refraction table axis (common/refraction_table.glsl)
   vec4 axis_step;
   vec4 axis_first_texel;
@@ -26,6 +26,9 @@ struct OceanSurfaceUniforms {
   vec4 wavelength_m;      // per cascade: representative wavelength for the filters (eqs. 3.8, 3.10)
   vec4 resolved_along;    // per cascade: resolved slope variance along the wind
   vec4 resolved_across;   // per cascade: across the wind
+  vec4 depth;             // xy: z_clip = x w + y, the host's depth buffer convention (Camera::depth_projection)
+  vec4 eye_patch_x;       // per cascade: the eye's world x / patch_m, its fraction (computed in double)
+  vec4 eye_patch_y;       // the same for y
 };
 
 layout(std140, set = 0, binding = 0) uniform SurfaceBlock { OceanSurfaceUniforms surface; };
@@ -59,6 +62,12 @@ OceanSunImage surface_sun() {
   sun.reference_air_mass = surface.sun_radiance.w;
   sun.optical_depth = surface.sun_optical_depth;
   return sun;
+}
+
+// Where the sea point `offset` metres from the point under the eye samples cascade c's field: the eye's place in
+// the patch comes in double from the host, so the waves stay exact far from the world's origin.
+vec2 cascade_uv(int c, vec2 offset) {
+  return vec2(surface.eye_patch_x[c], surface.eye_patch_y[c]) + offset / surface.patch_m[c];
 }
 
 // The view geometry at the sea (vertex -> fragment): the sea point, the local view, the ray's bending.

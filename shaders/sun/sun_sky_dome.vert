@@ -44,7 +44,6 @@ void main() {
 
   vec3 sky = texelFetch(sky_texture, ivec2(sky_dome_texel_column(dome.x, size.x), max(dome.y, 0)), 0).rgb;
   radiance_height = vec4(sky, direction.z);
-  vec3 right = pc.camera.right.xyz, up = pc.camera.up.xyz;
-  gl_Position = vec4(dot(direction, right) / dot(right, right), -dot(direction, up) / dot(up, up), near_plane,
-                     dot(direction, pc.camera.forward.xyz));
+  vec3 clip = camera_project(pc.camera, direction);
+  gl_Position = vec4(clip.xy, near_plane, clip.z);
 }

@@ -115,13 +115,16 @@ SurfaceOutputs OceanSurfacePass::add(graph::Graph& g, Executor& executor, const 
         b.read(sky_texture, Use::FragmentSampled);
         b.read(hdr_target, Use::ColorAttachment);
         out.hdr = b.write(hdr_target, Use::ColorAttachment);
+        if (frame.depth_holds_host_geometry) b.read(depth, Use::DepthAttachment);
         out.depth = b.write(depth, Use::DepthAttachment);
       },
       [this, u, indices, field, sky_texture, sky_sampler, refraction_table, hdr_target, depth, index_count,
-       pipeline = frame.per_pixel_shading ? &per_pixel_ : &per_vertex_](const PassContext& pc) {
+       pipeline = frame.per_pixel_shading ? &per_pixel_ : &per_vertex_, reversed = frame.reversed_z,
+       load = frame.depth_holds_host_geometry](const PassContext& pc) {
         const VkCommandBuffer cmd = recording(pc).cmd;
         const ImageRef& depth_image = image(pc, depth);
-        begin_rendering(cmd, image(pc, hdr_target), nullptr, &depth_image);
+        const float far_value = reversed ? 0.0f : 1.0f;
+        begin_rendering(cmd, image(pc, hdr_target), nullptr, &depth_image, load ? nullptr : &far_value);
         if (index_count > 0) {
           // Host-written ring memory read directly as this frame's uniform block.
           FrameLoop& frames = ctx_.frames();
@@ -131,6 +134,7 @@ SurfaceOutputs OceanSurfacePass::add(graph::Graph& g, Executor& executor, const 
                          Descriptor::sampled_image(image(pc, field).view, field_sampler_),
                          Descriptor::sampled_image(image(pc, sky_texture).view, sky_sampler),
                          Descriptor::sampled_image(image(pc, refraction_table).view, table_sampler_)});
+          vkCmdSetDepthCompareOp(cmd, reversed ? VK_COMPARE_OP_GREATER : VK_COMPARE_OP_LESS);
           vkCmdBindIndexBuffer(cmd, buffer(pc, indices), 0, VK_INDEX_TYPE_UINT32);
           vkCmdDrawIndexed(cmd, index_count, 1, 0, 0, 0);
         }

@@ -34,6 +34,7 @@ OceanWaves::OceanWaves(Context& ctx)
                                                  sizeof(OceanSpectrumPush))) {}
 
 OceanWaves::~OceanWaves() {
+  for (FieldSlot& slot : fields_) destroy(ctx_, slot.image);
   destroy(ctx_, modes_);
   destroy(ctx_, spectrum_pipeline_);
 }
@@ -41,6 +42,7 @@ OceanWaves::~OceanWaves() {
 bool OceanWaves::set(const OceanWavesSettings& settings) {
   require_range("choppiness", settings.choppiness, 0, 4);
   if (has_settings_ && same_sea(settings, settings_)) {
+    if (settings.choppiness != choppiness_) ++generation_;
     choppiness_ = settings.choppiness;
     settings_ = settings;
     return false;
@@ -62,6 +64,7 @@ void OceanWaves::set_amplitudes(const Spectrum& spectrum, const std::vector<Casc
   require_range("cascade count", double(cascades.size()), 1, 4);
   require_range("choppiness", choppiness, 0, 4);
   if (h0.size() != cascades.size()) throw Error("OceanWaves::set_amplitudes: one h0 per cascade expected");
+  ++generation_;
   const std::uint32_t n = cascades.front().size;
   std::vector<OceanMode> modes;
   OceanWavesOutputs outputs;
@@ -107,6 +110,33 @@ OceanWavesOutputs OceanWaves::add(graph::Graph& g, double time_s) {
   const OceanSpectrumPush push = make_spectrum_push(cascades_, time_s, choppiness_);
   const std::uint32_t n = outputs_.size, cascade_count = outputs_.cascade_count, plane_count = 2 * cascade_count;
   const std::uint64_t plane_bytes = std::uint64_t(n) * n * kTexelBytes;
+  const std::uint64_t frame = ctx_.frames().frame().index;
+  const ImageDesc field_desc{n, n, uint32_t(kFieldFormat), 1, plane_count};
+  const ImportState sampled{kLayoutShaderReadOnly, kStageVertexShader | kStageFragmentShader, kAccessShaderSampledRead};
+  OceanWavesOutputs outputs = outputs_;
+
+  // Another view of this frame at this time: its field is already computed.
+  for (const FieldSlot& slot : fields_)
+    if (slot.frame == frame && slot.time_s == time_s && slot.generation == generation_) {
+      field_handle_ = g.import_image("ocean field", field_desc, sampled, sampled);
+      bound_field_ = &slot;
+      reused_ = true;
+      outputs.field = field_handle_;
+      return outputs;
+    }
+  reused_ = false;
+  // A slot no frame in flight reads (or a new one).
+  FieldSlot* slot = nullptr;
+  for (FieldSlot& s : fields_)
+    if (s.frame != frame && ctx_.frames().completed(s.frame)) slot = &s;
+  if (!slot) slot = &fields_.emplace_back();
+  if (slot->image.ref.extent.width != n || slot->image.ref.layers != plane_count) {
+    if (slot->image.ref.image)
+      ctx_.frames().release_later([ctx = &ctx_, old = slot->image]() mutable { destroy(*ctx, old); });
+    slot->image = create_image(ctx_, {{n, n}, kFieldFormat, VK_IMAGE_USAGE_SAMPLED_BIT, 1, plane_count});
+  }
+  *slot = {slot->image, frame, generation_, time_s};
+  bound_field_ = slot;
 
   const ImportState read{kLayoutUndefined, kStageComputeShader, kAccessNone};
   const ImportState left_for_later{kLayoutUndefined, kStageComputeShader, kAccessNone, false};  // culled if unread
@@ -143,8 +173,7 @@ OceanWavesOutputs OceanWaves::add(graph::Graph& g, double time_s) {
 
   // Storage-image writes are 3-4x slower than buffer writes on lavapipe (docs/lavapipe.md): the FFT writes buffers
   // and one copy moves every plane into its layer.
-  // A transient: each frame in flight has its own (the executor's cache).
-  const ImageHandle image = g.create_image("ocean field", {n, n, uint32_t(kFieldFormat), 1, plane_count});
+  const ImageHandle image = field_handle_ = g.import_image("ocean field", field_desc, {}, sampled);
   ImageHandle written;
   g.add_pass(
       "ocean field image", PassKind::Transfer,
@@ -162,12 +191,13 @@ OceanWavesOutputs OceanWaves::add(graph::Graph& g, double time_s) {
         vkCmdCopyBufferToImage(recording(pc).cmd, buffer(pc, fields), morgana::image(pc, image).image,
                                VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, plane_count, copies.data());
       });
-  OceanWavesOutputs outputs = outputs_;
   outputs.field = written;
   return outputs;
 }
 
 void OceanWaves::bind(Executor& executor) const {
+  executor.bind(field_handle_, bound_field_->image.ref);
+  if (reused_) return;  // the last add() added no other pass
   executor.bind(modes_handle_, modes_.buffer, modes_.size);
   fft_.bind(executor);
 }

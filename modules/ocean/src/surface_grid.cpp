@@ -5,19 +5,20 @@
 #include <glm/glm.hpp>
 #include <limits>
 
+#include "common/glsl_cpp.hpp"
+
 namespace morgana::ocean::detail {
 
 namespace {
-// camera_ray() of camera.glsl in double.
 double ray_altitude(const CameraGpu& camera, double u, double v) {
-  const glm::dvec3 ray = glm::dvec3(camera.forward) + (2 * u - 1) * glm::dvec3(camera.right) -
-                         (2 * v - 1) * glm::dvec3(camera.up);
-  return std::asin(std::clamp(ray.z / glm::length(ray), -1.0, 1.0));
+  const glm::dvec3 ray = glsl::camera_ray(glsl::camera_gpu(camera), {u, v});
+  return std::asin(std::clamp(ray.z, -1.0, 1.0));
 }
 }  // namespace
 
 double screen_v_at_altitude(const CameraGpu& camera, double u, double altitude) {
-  // Down a screen column (no roll) the altitude falls monotonically; search v in [-2, 3] (beyond the screen).
+  // Down a screen column the altitude falls monotonically while the camera is rolled by under 90 degrees; search v
+  // in [-2, 3] (beyond the screen). Rolled further, the top is below the horizon: the grid covers the screen.
   double top = -2, bottom = 3;
   if (ray_altitude(camera, u, top) < altitude) return -std::numeric_limits<double>::infinity();
   if (ray_altitude(camera, u, bottom) > altitude) return std::numeric_limits<double>::infinity();

@@ -12,7 +12,6 @@
 namespace morgana::ocean::detail {
 
 namespace {
-constexpr double kNearPlane_m = 0.05;
 constexpr double kEarthRadius_m = 6378120.0;  // docs/design.md §7.3
 // Below this the sea would be a perfect mirror and the slope density a delta: the variance floor makes the
 // smallest glitter lobe (2 sigma ~ 0.5 degree) about the sun's own size.
@@ -42,6 +41,10 @@ void validate_frame(const SurfaceFrame& f, const atmosphere::RefractionTable& ta
   require_range("camera height (m) vs the refraction table's observer", f.camera.position.z, h0 / tolerance - 1e-3,
                 h0 * tolerance + 1e-3);
   if (h0 <= 0) throw InputError("refraction table: observer height must be > 0 m for a sea surface");
+  require_range("eye position x (m)", f.eye_position.x, -1e7, 1e7);
+  require_range("eye position y (m)", f.eye_position.y, -1e7, 1e7);
+  if (glm::length(f.eye_position - glm::dvec3(f.camera.position)) > 1.0 + 1e-6 * glm::length(f.eye_position))
+    throw InputError("SurfaceFrame: eye_position must be the camera's position (in double)");
 }
 }  // namespace
 
@@ -87,7 +90,8 @@ SurfaceSetup surface_setup(const OceanWavesOutputs& waves, const atmosphere::Ref
   u.grid = glm::vec4(float(grid.columns), float(grid.rows), float(grid.cell_angle),
                      float(table.settings.observer_height_m));
   u.grid_uv = glm::vec4(float(grid.u0), float(grid.v0), float(grid.du), float(grid.dv));
-  u.horizon = glm::vec4(float(sea_horizon), float(kEarthRadius_m), float(kNearPlane_m), 0.0f);
+  u.horizon = glm::vec4(float(sea_horizon), float(kEarthRadius_m), 0.0f, 0.0f);
+  u.depth = glm::vec4(float(frame.depth_projection.x), float(frame.depth_projection.y), 0.0f, 0.0f);
   for (int k = 0; k < 4; ++k) {
     const bool used = k < int(table.axis.segments.size());
     u.axis_start[k] = float(used ? table.axis.segments[k].start : table.axis.end + 1.0);
@@ -105,6 +109,8 @@ SurfaceSetup surface_setup(const OceanWavesOutputs& waves, const atmosphere::Ref
     // its waves aliases once the weight is 0.
     const double shortest_k = std::min(cascade.band_high, pi * cascade.size / cascade.patch_m);
     u.patch_m[c] = float(cascade.patch_m);
+    u.eye_patch_x[c] = float(frame.eye_position.x / cascade.patch_m - std::floor(frame.eye_position.x / cascade.patch_m));
+    u.eye_patch_y[c] = float(frame.eye_position.y / cascade.patch_m - std::floor(frame.eye_position.y / cascade.patch_m));
     u.wavelength_m[c] = float(2 * pi / shortest_k);
     u.resolved_along[c] = float(waves.resolved_slope_variance_wind[c].x);
     u.resolved_across[c] = float(waves.resolved_slope_variance_wind[c].y);

@@ -19,9 +19,9 @@ struct SurfaceUniforms {
   glm::vec3 sun_optical_depth;
   float sun_angular_radius;
   glm::vec4 sun_image, sky_irradiance, sea_colour, wind, grid, grid_uv, horizon, axis_start, axis_step,
-      axis_first_texel, axis_end, bennett, unresolved, patch_m, wavelength_m, resolved_along, resolved_across;
+      axis_first_texel, axis_end, bennett, unresolved, patch_m, wavelength_m, resolved_along, resolved_across, depth, eye_patch_x, eye_patch_y;
 };
-static_assert(sizeof(SurfaceUniforms) == 64 + 20 * 16);
+static_assert(sizeof(SurfaceUniforms) == 64 + 23 * 16);
 static_assert(offsetof(SurfaceUniforms, sun_image) == 64 + 3 * 16);  // the vec3 + float pair is one std140 vec4
 
 struct SurfaceSetup {

@@ -105,9 +105,10 @@ graph::ImageHandle import_target(graph::Graph& g, const FrameTarget& target) {
 
 morgana::Camera scene_camera(const Scene& s) {
   morgana::Camera c;
-  c.position = {0.0, 0.0, s.camera.height_m};
+  c.position = {s.camera.x_m, s.camera.y_m, s.camera.height_m};
   c.yaw = glm::radians(s.camera.yaw_deg);
   c.pitch = glm::radians(s.camera.pitch_deg);
+  c.roll = glm::radians(s.camera.roll_deg);
   c.fov_y = glm::radians(s.camera.fov_deg);
   c.aspect = double(s.width) / double(s.height);
   c.height_px = s.height;
@@ -124,14 +125,32 @@ SunPosition sun_position(const Scene& s) {
   return {glm::radians(std::clamp(degrees, -18.0, 90.0)), glm::radians(s.sun.azimuth_deg)};
 }
 
-void build_frame(graph::Graph& g, Executor& executor, FrameModules& m, const Scene& scene,
-                 const PreparedScene&, const std::shared_ptr<const atmosphere::RefractionTable>& table,
-                 graph::ImageHandle output, const FrameTarget& target, FrameReport& report) {
-  const uint32_t width = target.image.extent.width, height = target.image.extent.height;
-  Scene framed = scene;
-  framed.width = width;
-  framed.height = height;
-  const morgana::Camera camera = scene_camera(framed);
+morgana::Camera view_camera(const Scene& scene, VkExtent2D extent, const std::optional<morgana::Camera>& host) {
+  if (!host) {
+    Scene framed = scene;
+    framed.width = extent.width;
+    framed.height = extent.height;
+    return scene_camera(framed);
+  }
+  morgana::Camera camera = *host;
+  const double aspect = double(extent.width) / double(extent.height);
+  if (std::abs(camera.aspect / aspect - 1.0) > 1e-3)
+    throw InputError("camera: aspect " + std::to_string(camera.aspect) + " is not the target's " +
+                     std::to_string(extent.width) + "x" + std::to_string(extent.height) + " (" +
+                     std::to_string(aspect) + ")");
+  require_range("camera.position.z (m, eye above mean sea level)", camera.position.z, 0.5, 2000.0);
+  require_range("camera.fov_y (rad)", camera.fov_y, glm::radians(0.1), glm::radians(120.0));
+  require_range("camera.near_m", camera.near_m, 1e-4, 1e4);
+  if (camera.far_m != 0.0) require_range("camera.far_m (0: infinite)", camera.far_m, camera.near_m * 1.001, 1e9);
+  require_range("camera.jitter_px.x", camera.jitter_px.x, -1.0, 1.0);
+  require_range("camera.jitter_px.y", camera.jitter_px.y, -1.0, 1.0);
+  camera.height_px = extent.height;
+  return camera;
+}
+
+SceneImages build_scene(graph::Graph& g, Executor& executor, FrameModules& m, const Scene& scene,
+                        const std::shared_ptr<const atmosphere::RefractionTable>& table,
+                        const morgana::Camera& camera, SceneImages images, FrameReport& report) {
   const SunPosition sun_true = sun_position(scene);
 
   // The refraction table for the eye height (TableLibrary: built once per height step), uploaded when new.
@@ -146,10 +165,8 @@ void build_frame(graph::Graph& g, Executor& executor, FrameModules& m, const Sce
   const graph::ImageHandle sky_texture = m.sky_texture.add(g, cooked);
   m.sky_texture.bind(executor);
   report.rebuilt_sky_texture = m.sky_texture.rewritten();
-  graph::ImageHandle hdr = g.create_image("hdr", {width, height, uint32_t(kHdrFormat)});
   const sun::SunFrame sun_frame{camera.gpu(), sun_true.elevation, sun_true.azimuth, scene.sky.turbidity};
-  hdr = m.sun.add(g, table_image, sky_texture, m.sky.sampler(), hdr, sun_frame);
-
+  images.hdr = m.sun.add(g, table_image, sky_texture, m.sky.sampler(), images.hdr, sun_frame);
 
   if (scene.ocean.enabled) {
     report.rebuilt_ocean_spectrum = m.waves.set(waves_settings(scene.ocean));
@@ -157,14 +174,35 @@ void build_frame(graph::Graph& g, Executor& executor, FrameModules& m, const Sce
     m.waves.bind(executor);
     ocean::SurfaceFrame surface;
     surface.camera = camera.gpu();
+    surface.eye_position = camera.position;
+    surface.depth_projection = camera.depth_projection();
+    surface.reversed_z = camera.reversed_z;
     surface.sun_direction = direction_from_angles(sun_true.azimuth, sun_true.elevation);
     surface.sun = ocean::sun_light(scene.sky.turbidity, sun_true.elevation);
     surface.sky_irradiance = ocean::sky_irradiance(cooked);
     surface.grid_cell_px = scene.ocean.grid_cell_px;
-    const graph::ImageHandle depth = g.create_image("depth", {width, height, uint32_t(ocean::kSurfaceDepthFormat)});
-    hdr = m.surface.add(g, executor, waves, table_image, sky_texture, m.sky.sampler(), *table, hdr, depth, surface).hdr;
+    const ocean::SurfaceOutputs sea = m.surface.add(g, executor, waves, table_image, sky_texture, m.sky.sampler(),
+                                                    *table, images.hdr, images.depth, surface);
+    images.hdr = sea.hdr;
+    images.depth = sea.depth;
+  } else if (images.depth_wanted) {
+    // No sea: the host still gets a depth image, all at the far value.
+    const float far_value = camera.reversed_z ? 0.0f : 1.0f;
+    g.add_pass("clear depth", graph::PassKind::Transfer,
+               [&](graph::PassBuilder& b) { images.depth = b.write(images.depth, graph::Use::TransferDst); },
+               [depth = images.depth, far_value](const graph::PassContext& pc) {
+                 const VkClearDepthStencilValue value{far_value, 0};
+                 const VkImageSubresourceRange range{VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
+                 vkCmdClearDepthStencilImage(recording(pc).cmd, image(pc, depth).image,
+                                             VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &value, 1, &range);
+               });
   }
+  return images;
+}
 
+void build_display(graph::Graph& g, Executor& executor, FrameModules& m, const Scene& scene, graph::ImageHandle hdr,
+                   graph::ImageHandle output, const FrameTarget& target) {
+  const uint32_t width = target.image.extent.width, height = target.image.extent.height;
   if (target.hdr_output) {
     // Linear radiance for EXR: a blit converts RGBA16F to the target's float format.
     g.add_pass("hdr_output", graph::PassKind::Transfer,
@@ -180,11 +218,19 @@ void build_frame(graph::Graph& g, Executor& executor, FrameModules& m, const Sce
                                 image(pc, output).image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit, VK_FILTER_NEAREST);
                });
   } else {
+    const SunPosition sun_true = sun_position(scene);
     const double frame_seconds = m.last_time_s ? std::max(0.0, scene.time_s - *m.last_time_s) : 0.0;
     m.tonemapper.add_passes(g, executor, hdr, output, frame_tonemap_settings(scene, sun_true.elevation),
                             frame_seconds);
   }
   m.last_time_s = scene.time_s;
+}
+
+SceneImages transient_scene_images(graph::Graph& g, VkExtent2D extent) {
+  SceneImages images;
+  images.hdr = g.create_image("hdr", {extent.width, extent.height, uint32_t(kHdrFormat)});
+  images.depth = g.create_image("depth", {extent.width, extent.height, uint32_t(ocean::kSurfaceDepthFormat)});
+  return images;
 }
 
 }  // namespace morgana::scene

@@ -62,8 +62,22 @@ struct SunPosition {
 };
 SunPosition sun_position(const Scene& scene);
 
-void build_frame(graph::Graph& g, Executor& executor, FrameModules& modules, const Scene& scene,
-                 const PreparedScene& prepared, const std::shared_ptr<const atmosphere::RefractionTable>& table,
-                 graph::ImageHandle output, const FrameTarget& target, FrameReport& report);
+// The camera of one view: the host's (validated; its pixel height set to the target's) or the scene's at the
+// target's size.
+morgana::Camera view_camera(const Scene& scene, VkExtent2D extent, const std::optional<morgana::Camera>& host);
+
+// The scene half's images: linear HDR colour and depth (transients, or the host's imported).
+struct SceneImages {
+  graph::ImageHandle hdr, depth;
+  bool depth_wanted = false;  // the host reads the depth: written even without a sea
+};
+SceneImages transient_scene_images(graph::Graph& g, VkExtent2D extent);
+// Sky, sun and sea for `camera` into the images; returns their handles after the scene's passes.
+SceneImages build_scene(graph::Graph& g, Executor& executor, FrameModules& modules, const Scene& scene,
+                        const std::shared_ptr<const atmosphere::RefractionTable>& table,
+                        const morgana::Camera& camera, SceneImages images, FrameReport& report);
+// Exposure and tone mapping of `hdr` into the host's target (or the linear copy of an HDR target).
+void build_display(graph::Graph& g, Executor& executor, FrameModules& modules, const Scene& scene,
+                   graph::ImageHandle hdr, graph::ImageHandle output, const FrameTarget& target);
 
 }  // namespace morgana::scene

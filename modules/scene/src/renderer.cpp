@@ -17,14 +17,19 @@ struct Renderer::Impl {
   std::optional<PreparedScene> prepared;
   Executor executor;
   FrameModules modules;
-  std::vector<std::unique_ptr<GpuTimer>> timers;  // one per frame in flight
-  std::vector<uint64_t> timed_frame;              // the frame each timer holds
+  // Per frame in flight: the scene's (or the whole frame's) passes and the display half's of a split frame.
+  std::vector<std::unique_ptr<GpuTimer>> timers, display_timers;
+  std::vector<uint64_t> timed_frame, display_timed_frame;  // the frame each timer holds
   FrameReport report;
   uint64_t report_frame = 0;
   bool report_timed = false;
   Impl(Context& c, const RendererOptions& o) : ctx(c), options(o), executor(c), modules(c) {
-    for (uint32_t i = 0; i < options.frames_in_flight; ++i) timers.push_back(std::make_unique<GpuTimer>(c, 64));
+    for (uint32_t i = 0; i < options.frames_in_flight; ++i) {
+      timers.push_back(std::make_unique<GpuTimer>(c, 64));
+      display_timers.push_back(std::make_unique<GpuTimer>(c, 16));
+    }
     timed_frame.assign(options.frames_in_flight, 0);
+    display_timed_frame.assign(options.frames_in_flight, ~uint64_t(0));
   }
   void error(const std::string& message) const {
     if (options.on_error)
@@ -33,7 +38,38 @@ struct Renderer::Impl {
       std::cerr << "morgana: " << message << "\n";
   }
   void skip(VkCommandBuffer cmd, const FrameTarget& target, const std::string& message);
+  void skip_scene(VkCommandBuffer cmd, const SceneTarget& target, const std::string& message);
+  // Checks the frame against the frames in flight and starts it; the refraction table of the eye height.
+  std::shared_ptr<const atmosphere::RefractionTable> begin_view(const FrameInfo& frame, double eye_height_m);
+  // Records the compiled graph; a failure part-way goes to on_error.
+  void execute(VkCommandBuffer cmd, const graph::Graph& g, const graph::Plan& plan, GpuTimer* timer);
+  void note_plan(const graph::Graph& g, const graph::Plan& plan);
 };
+
+std::shared_ptr<const atmosphere::RefractionTable> Renderer::Impl::begin_view(const FrameInfo& frame,
+                                                                             double eye_height_m) {
+  if (!prepared) throw InputError("Renderer: set_scene() before record()");
+  if (frame.index >= frame.frames_completed + options.frames_in_flight)
+    throw InputError("FrameInfo: frame " + std::to_string(frame.index) + " with " +
+                     std::to_string(frame.frames_completed) + " completed is more than frames_in_flight (" +
+                     std::to_string(options.frames_in_flight) + ") in flight");
+  ctx.frames().begin(frame);
+  return modules.tables.get(eye_height_m, options.table_builds == TableBuilds::blocking);
+}
+
+void Renderer::Impl::note_plan(const graph::Graph& g, const graph::Plan& plan) {
+  for (const graph::PlannedPass& p : plan.passes) report.executed_passes.push_back(g.pass_name(p.pass));
+  for (graph::PassId id : plan.culled) report.culled_passes.push_back(g.pass_name(id));
+}
+
+void Renderer::Impl::execute(VkCommandBuffer cmd, const graph::Graph& g, const graph::Plan& plan, GpuTimer* timer) {
+  try {
+    executor.execute(cmd, g, plan, timer);
+  } catch (const std::exception& e) {
+    error(std::string("recording failed part-way (the command buffer must not be submitted): ") + e.what());
+  }
+  ctx.frames().mark_recorded();
+}
 
 Renderer::Renderer(Context& ctx, const RendererOptions& options) {
   require_range("RendererOptions::frames_in_flight", options.frames_in_flight, 1, 4);
@@ -56,6 +92,79 @@ void Renderer::set_scene(const Scene& scene) {
 }
 
 const Scene& Renderer::scene() const { return impl_->scene; }
+
+namespace {
+void require_scene_target(const SceneTarget& t) {
+  if (t.hdr.format != VK_FORMAT_R16G16B16A16_SFLOAT)
+    throw InputError("SceneTarget::hdr: format " + std::to_string(int(t.hdr.format)) +
+                     " is not VK_FORMAT_R16G16B16A16_SFLOAT");
+  if (t.depth.format != ocean::kSurfaceDepthFormat)
+    throw InputError("SceneTarget::depth: format " + std::to_string(int(t.depth.format)) +
+                     " is not VK_FORMAT_D32_SFLOAT");
+  if (t.hdr.extent.width != t.depth.extent.width || t.hdr.extent.height != t.depth.extent.height)
+    throw InputError("SceneTarget: the depth image (" + std::to_string(t.depth.extent.width) + "x" +
+                     std::to_string(t.depth.extent.height) + ") is not the HDR image's size (" +
+                     std::to_string(t.hdr.extent.width) + "x" + std::to_string(t.hdr.extent.height) + ")");
+}
+
+SceneImages import_scene_target(graph::Graph& g, const SceneTarget& t) {
+  const auto initial = [](VkImageLayout layout) {
+    return graph::ImportState{uint32_t(layout), graph::kStageAllCommands,
+                              layout == VK_IMAGE_LAYOUT_UNDEFINED ? graph::kAccessNone : graph::kAccessMemoryWrite};
+  };
+  SceneImages images;
+  images.hdr = g.import_image("scene hdr", {t.hdr.extent.width, t.hdr.extent.height, uint32_t(t.hdr.format)},
+                              initial(t.hdr_layout_before),
+                              {uint32_t(t.hdr_layout_after), t.next_stage, t.next_access});
+  images.depth = g.import_image("scene depth", {t.depth.extent.width, t.depth.extent.height, uint32_t(t.depth.format)},
+                                initial(t.depth_layout_before),
+                                {uint32_t(t.depth_layout_after), t.next_stage, t.next_access});
+  images.depth_wanted = true;
+  return images;
+}
+
+graph::ImageHandle import_display_source(graph::Graph& g, const DisplaySource& s) {
+  return g.import_image("display hdr", {s.hdr.extent.width, s.hdr.extent.height, uint32_t(s.hdr.format)},
+                        {uint32_t(s.layout_before), s.stage_before, s.access_before},
+                        {uint32_t(s.layout_after), graph::kStageAllCommands, graph::kAccessMemoryRead});
+}
+}  // namespace
+
+void Renderer::Impl::skip_scene(VkCommandBuffer cmd, const SceneTarget& target, const std::string& message) {
+  error(message);
+  report = {};
+  report.skipped = true;
+  report.error = message;
+  try {
+    // Defined images in the layouts the host asked for: black colour, depth at the far value (when it matches the
+    // colour image; a mismatched one is what the error is about).
+    graph::Graph g;
+    const SceneImages images = import_scene_target(g, target);
+    const bool reversed = target.camera && target.camera->reversed_z;
+    const bool depth_matches = target.depth.extent.width == target.hdr.extent.width &&
+                               target.depth.extent.height == target.hdr.extent.height &&
+                               target.depth.format == ocean::kSurfaceDepthFormat;
+    graph::ImageHandle hdr = images.hdr, depth = images.depth;
+    g.add_pass("skipped frame", graph::PassKind::Graphics,
+               [&](graph::PassBuilder& b) {
+                 hdr = b.write(hdr, graph::Use::ColorAttachment);
+                 if (depth_matches) depth = b.write(depth, graph::Use::DepthAttachment);
+               },
+               [hdr, depth, reversed, depth_matches](const graph::PassContext& pc) {
+                 const float black[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+                 const float far_value = reversed ? 0.0f : 1.0f;
+                 begin_rendering(recording(pc).cmd, image(pc, hdr), black, depth_matches ? &image(pc, depth) : nullptr,
+                                 &far_value);
+                 vkCmdEndRendering(recording(pc).cmd);
+               });
+    const graph::Plan plan = g.compile();
+    executor.bind(images.hdr, target.hdr);
+    executor.bind(images.depth, target.depth);
+    executor.execute(cmd, g, plan);
+  } catch (const std::exception& e) {
+    error(std::string("the skipped frame could not be cleared: ") + e.what());
+  }
+}
 
 void Renderer::Impl::skip(VkCommandBuffer cmd, const FrameTarget& target, const std::string& message) {
   error(message);
@@ -83,42 +192,91 @@ void Renderer::Impl::skip(VkCommandBuffer cmd, const FrameTarget& target, const 
 
 void Renderer::record(VkCommandBuffer cmd, const FrameTarget& target, const FrameInfo& frame, bool time) {
   Impl& m = *impl_;
-  FrameLoop& frames = m.ctx.frames();
   graph::Graph g;
   graph::Plan plan;
   try {
-    if (!m.prepared) throw InputError("Renderer: set_scene() before record()");
-    if (frame.index >= frame.frames_completed + m.options.frames_in_flight)
-      throw InputError("FrameInfo: frame " + std::to_string(frame.index) + " with " +
-                       std::to_string(frame.frames_completed) + " completed is more than frames_in_flight (" +
-                       std::to_string(m.options.frames_in_flight) + ") in flight");
-    frames.begin(frame);
-    const bool blocking = m.options.table_builds == TableBuilds::blocking;
-    const auto table = m.modules.tables.get(m.scene.camera.height_m, blocking);
+    const morgana::Camera camera = view_camera(m.scene, target.image.extent, target.camera);
+    const auto table = m.begin_view(frame, camera.position.z);
     const graph::ImageHandle output = import_target(g, target);
     m.report = {};
-    build_frame(g, m.executor, m.modules, m.scene, *m.prepared, table, output, target, m.report);
+    const SceneImages images = build_scene(g, m.executor, m.modules, m.scene, table, camera,
+                                           transient_scene_images(g, target.image.extent), m.report);
+    build_display(g, m.executor, m.modules, m.scene, images.hdr, output, target);
     plan = g.compile();
-    for (const graph::PlannedPass& p : plan.passes) m.report.executed_passes.push_back(g.pass_name(p.pass));
-    for (graph::PassId id : plan.culled) m.report.culled_passes.push_back(g.pass_name(id));
+    m.note_plan(g, plan);
     m.executor.bind(output, target.image);
   } catch (const std::exception& e) {
     m.skip(cmd, target, e.what());
-    frames.mark_recorded();
+    m.ctx.frames().mark_recorded();
     return;
   }
   const size_t slot = frame.index % m.timers.size();
-  GpuTimer* timer = time ? m.timers[slot].get() : nullptr;
   m.timed_frame[slot] = frame.index;
   m.report_frame = frame.index;
   m.report_timed = time;
-  try {
-    m.executor.execute(cmd, g, plan, timer);
-  } catch (const std::exception& e) {
-    m.error(std::string("recording failed part-way (the command buffer must not be submitted): ") + e.what());
-  }
-  frames.mark_recorded();
+  m.execute(cmd, g, plan, time ? m.timers[slot].get() : nullptr);
 }
+
+void Renderer::record_scene(VkCommandBuffer cmd, const SceneTarget& target, const FrameInfo& frame, bool time) {
+  Impl& m = *impl_;
+  graph::Graph g;
+  graph::Plan plan;
+  SceneImages images;
+  try {
+    require_scene_target(target);
+    const morgana::Camera camera = view_camera(m.scene, target.hdr.extent, target.camera);
+    const auto table = m.begin_view(frame, camera.position.z);
+    m.report = {};
+    images = import_scene_target(g, target);
+    build_scene(g, m.executor, m.modules, m.scene, table, camera, images, m.report);  // the imports carry the results
+    plan = g.compile();
+    m.note_plan(g, plan);
+    m.executor.bind(images.hdr, target.hdr);
+    m.executor.bind(images.depth, target.depth);
+  } catch (const std::exception& e) {
+    m.skip_scene(cmd, target, e.what());
+    m.ctx.frames().mark_recorded();
+    return;
+  }
+  const size_t slot = frame.index % m.timers.size();
+  m.timed_frame[slot] = frame.index;
+  m.report_frame = frame.index;
+  m.report_timed = time;
+  m.execute(cmd, g, plan, time ? m.timers[slot].get() : nullptr);
+}
+
+void Renderer::record_display(VkCommandBuffer cmd, const DisplaySource& source, const FrameTarget& target,
+                              const FrameInfo& frame, bool time) {
+  Impl& m = *impl_;
+  graph::Graph g;
+  graph::Plan plan;
+  graph::ImageHandle hdr;
+  try {
+    if (!m.prepared) throw InputError("Renderer: set_scene() before record_display()");
+    m.ctx.frames().begin(frame);
+    if (source.hdr.extent.width != target.image.extent.width || source.hdr.extent.height != target.image.extent.height)
+      throw InputError("DisplaySource: the HDR image (" + std::to_string(source.hdr.extent.width) + "x" +
+                       std::to_string(source.hdr.extent.height) + ") is not the target's size (" +
+                       std::to_string(target.image.extent.width) + "x" + std::to_string(target.image.extent.height) + ")");
+    hdr = import_display_source(g, source);
+    const graph::ImageHandle output = import_target(g, target);
+    build_display(g, m.executor, m.modules, m.scene, hdr, output, target);
+    plan = g.compile();
+    m.executor.bind(hdr, source.hdr);
+    m.executor.bind(output, target.image);
+  } catch (const std::exception& e) {
+    m.skip(cmd, target, e.what());
+    m.ctx.frames().mark_recorded();
+    return;
+  }
+  const size_t slot = frame.index % m.display_timers.size();
+  m.display_timed_frame[slot] = frame.index;
+  m.execute(cmd, g, plan, time ? m.display_timers[slot].get() : nullptr);
+}
+
+double Renderer::pre_exposure() const { return 1.0; }
+
+tonemap::Stats Renderer::exposure() const { return impl_->modules.tonemapper.stats(); }
 
 void Renderer::record(VkCommandBuffer cmd, const FrameTarget& target, bool time) {
   FrameLoop& frames = impl_->ctx.frames();
@@ -141,8 +299,12 @@ const FrameReport& Renderer::report(bool read_timings) {
   Impl& m = *impl_;
   const size_t slot = m.report_frame % m.timers.size();
   if (read_timings && m.report_timed && m.ctx.frames().completed(m.report_frame) &&
-      m.timed_frame[slot] == m.report_frame)
+      m.timed_frame[slot] == m.report_frame) {
     m.report.timings = m.timers[slot]->results();
+    if (m.display_timed_frame[slot] == m.report_frame)
+      for (PassTime& t : m.display_timers[slot]->results())
+        m.report.timings.push_back({t.name == "frame" ? "display" : t.name, t.ms});
+  }
   return m.report;
 }
 

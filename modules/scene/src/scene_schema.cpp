@@ -108,6 +108,11 @@ const std::vector<SceneField>& scene_schema() {
       number("camera.pitch_deg", member<&Scene::camera, &Camera::pitch_deg>, -89.0, 89.0, "deg",
              "View elevation of the image centre."),
       number("camera.fov_deg", member<&Scene::camera, &Camera::fov_deg>, 0.1, 120.0, "deg", "Vertical field of view."),
+      number("camera.roll_deg", member<&Scene::camera, &Camera::roll_deg>, -180.0, 180.0, "deg",
+             "Bank about the view axis; positive banks right (the horizon rises to the image's right)."),
+      number("camera.x_m", member<&Scene::camera, &Camera::x_m>, -1e7, 1e7, "m",
+             "Eye position east of the origin: the waves are fixed in the world, the sky and sun are not moved."),
+      number("camera.y_m", member<&Scene::camera, &Camera::y_m>, -1e7, 1e7, "m", "Eye position north of the origin."),
 
       text("tonemap.operator", member<&Scene::tonemap, &Tonemap::op>,
            "Display transform; hue_preserving keeps the setting sun's hue (docs/tonemapping.md).",

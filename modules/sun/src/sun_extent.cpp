@@ -4,6 +4,7 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
+#include "common/glsl_cpp.hpp"
 #include "morgana/sun/view_extent.hpp"
 
 namespace morgana::sun {
@@ -30,8 +31,7 @@ ApparentBox apparent_box(const atmosphere::RefractionTable& table, const std::ve
 
 ScreenRect screen_rect(const CameraGpu& camera, const ApparentBox& box) {
   if (box.empty) return {};
-  const glm::dvec3 forward(camera.forward), right(camera.right), up(camera.up);
-  const double right_scale = glm::length(right), up_scale = glm::length(up);
+  const glsl::CameraGpu view = glsl::camera_gpu(camera);
   ScreenRect r{1.0, 1.0, 0.0, 0.0};
   constexpr int kSteps = 8;
   bool behind = false, in_front = false;
@@ -40,15 +40,13 @@ ScreenRect screen_rect(const CameraGpu& camera, const ApparentBox& box) {
       const double altitude = box.altitude_lo + (box.altitude_hi - box.altitude_lo) * i / kSteps;
       const double azimuth = box.azimuth + box.azimuth_half_width * (2.0 * j / kSteps - 1.0);
       const glm::dvec3 d = direction_from_angles(azimuth, std::clamp(altitude, -M_PI / 2, M_PI / 2));
-      const double depth = glm::dot(d, forward);
-      if (depth <= 1e-3) {
+      const glm::dvec3 clip = glsl::camera_project(view, d);
+      if (clip.z <= 1e-3) {
         behind = true;
         continue;
       }
       in_front = true;
-      // Inverse of camera_ray: d ~ forward + ndc.x * right - ndc.y * up.
-      const double ndc_x = glm::dot(d, right) / (right_scale * right_scale * depth);
-      const double ndc_y = -glm::dot(d, up) / (up_scale * up_scale * depth);
+      const double ndc_x = clip.x / clip.z, ndc_y = clip.y / clip.z;
       r.u0 = std::min(r.u0, 0.5 * (ndc_x + 1.0)), r.u1 = std::max(r.u1, 0.5 * (ndc_x + 1.0));
       r.v0 = std::min(r.v0, 0.5 * (ndc_y + 1.0)), r.v1 = std::max(r.v1, 0.5 * (ndc_y + 1.0));
     }

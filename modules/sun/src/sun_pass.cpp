@@ -114,7 +114,7 @@ graph::ImageHandle SunPass::add(graph::Graph& graph, graph::ImageHandle refracti
   require_range("sun_elevation (rad)", frame.sun_elevation, -M_PI / 2, M_PI / 2);
   require_range("turbidity", frame.turbidity, 1.0, 10.0);
   require_range("sun_azimuth (rad)", frame.sun_azimuth, -4.0 * M_PI, 4.0 * M_PI);
-  for (const glm::vec4& axis : {frame.camera.forward, frame.camera.right, frame.camera.up})
+  for (const glm::vec4& axis : {frame.camera.centre_ray, frame.camera.right, frame.camera.up})
     if (!std::isfinite(axis.x) || !std::isfinite(axis.y) || !std::isfinite(axis.z) || glm::length(glm::vec3(axis)) == 0.0f)
       throw InputError("camera: its forward, right and up axes must be finite and non-zero (Camera::gpu())");
   update_bands(frame.turbidity);

@@ -4,22 +4,23 @@
 #include <cmath>
 #include <glm/glm.hpp>
 
+#include "common/glsl_cpp.hpp"
+
 namespace morgana::sun {
 namespace {
 
 double wrap_pi(double angle) { return std::remainder(angle, 2.0 * M_PI); }
 
-// Whether a direction is inside the view frustum (the camera's axes are orthogonal, forward unit).
-bool in_view(const glm::dvec3& d, const glm::dvec3& forward, const glm::dvec3& right, const glm::dvec3& up) {
-  const double w = glm::dot(d, forward);
-  if (w <= 0.0) return false;
-  return std::abs(glm::dot(d, right)) <= glm::dot(right, right) * w && std::abs(glm::dot(d, up)) <= glm::dot(up, up) * w;
+// Whether a direction is inside the view frustum.
+bool in_view(const glsl::CameraGpu& camera, const glm::dvec3& d) {
+  const glm::dvec3 clip = glsl::camera_project(camera, d);
+  return clip.z > 0.0 && std::abs(clip.x) <= clip.z && std::abs(clip.y) <= clip.z;
 }
 
 }  // namespace
 
 ViewExtent view_extent(const CameraGpu& camera, double reference_azimuth) {
-  const glm::dvec3 forward(camera.forward), right(camera.right), up(camera.up);
+  const glsl::CameraGpu view = glsl::camera_gpu(camera);
   constexpr int kPerEdge = 64;
   ViewExtent v{M_PI, -M_PI, 0.0, 0.0, false};
   double azimuth = 0.0, previous = 0.0;
@@ -28,7 +29,7 @@ ViewExtent view_extent(const CameraGpu& camera, double reference_azimuth) {
     const int edge = (i / kPerEdge) % 4;
     const glm::dvec2 ndc = edge == 0 ? glm::dvec2(t, -1.0) : edge == 1 ? glm::dvec2(1.0, t)
                          : edge == 2 ? glm::dvec2(-t, 1.0) : glm::dvec2(-1.0, -t);
-    const glm::dvec3 d = glm::normalize(forward + ndc.x * right - ndc.y * up);
+    const glm::dvec3 d = glsl::camera_ray(view, 0.5 * (ndc + 1.0));
     v.elevation_min = std::min(v.elevation_min, std::asin(d.z));
     v.elevation_max = std::max(v.elevation_max, std::asin(d.z));
     const double relative = wrap_pi(std::atan2(d.x, d.y) - reference_azimuth);
@@ -43,8 +44,8 @@ ViewExtent view_extent(const CameraGpu& camera, double reference_azimuth) {
     }
     previous = relative;
   }
-  const bool zenith = in_view({0.0, 0.0, 1.0}, forward, right, up);
-  const bool nadir = in_view({0.0, 0.0, -1.0}, forward, right, up);
+  const bool zenith = in_view(view, {0.0, 0.0, 1.0});
+  const bool nadir = in_view(view, {0.0, 0.0, -1.0});
   if (zenith) v.elevation_max = 0.5 * M_PI;
   if (nadir) v.elevation_min = -0.5 * M_PI;
   // A walk round a pole turns by 2 pi.

@@ -90,7 +90,7 @@ TEST_F(SkyDome, NonFiniteCameraOrSunIsAnInputError) {
   renderer.set_sky(sky::cook(3.0, 0.1, 0.1));
   const sun::SunFrame good = test::scene_frame(test::scene_camera(pass, scene), scene);
   sun::SunFrame bad = good;
-  bad.camera.forward.x = NAN;
+  bad.camera.centre_ray.x = NAN;
   EXPECT_THROW(renderer.render(pass, bad), InputError);
   bad = good;
   bad.camera.up = glm::vec4(0.0f);

@@ -33,7 +33,9 @@ void Readback::add(Graph& g, ImageHandle source, const ImageDesc& desc, const st
              },
              [source, host, desc](const PassContext& pc) {
                VkBufferImageCopy copy{};
-               copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, desc.layers};
+               const bool depth = desc.format == VK_FORMAT_D32_SFLOAT;
+               copy.imageSubresource = {VkImageAspectFlags(depth ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT),
+                                        0, 0, desc.layers};
                copy.imageExtent = {desc.width, desc.height, 1};
                vkCmdCopyImageToBuffer(recording(pc).cmd, image(pc, source).image,
                                       VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer(pc, host), 1, &copy);

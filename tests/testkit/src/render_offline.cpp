@@ -9,7 +9,7 @@
 
 namespace morgana::scene {
 
-OfflineFrame render_offline(Context& ctx, Renderer& renderer, bool hdr) {
+OfflineFrame render_offline(Context& ctx, Renderer& renderer, bool hdr, const std::optional<morgana::Camera>& camera) {
   const Scene& s = renderer.scene();
   const VkFormat format = hdr ? VK_FORMAT_R32G32B32A32_SFLOAT : VK_FORMAT_R8G8B8A8_UNORM;
   Image image = create_image(ctx, {{s.width, s.height}, format, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT});
@@ -19,6 +19,7 @@ OfflineFrame render_offline(Context& ctx, Renderer& renderer, bool hdr) {
   target.next_stage = VK_PIPELINE_STAGE_2_TRANSFER_BIT;
   target.next_access = VK_ACCESS_2_TRANSFER_READ_BIT;
   target.hdr_output = hdr;
+  target.camera = camera;
   testkit::submit_and_wait(ctx, [&](VkCommandBuffer cmd) { renderer.record(cmd, target, true); });
   OfflineFrame frame{s.width, s.height, {}, renderer.report(true)};
   if (frame.report.skipped) {

@@ -86,6 +86,8 @@
   X(vkCmdEndRendering)                         \
   X(vkCmdSetViewport)                          \
   X(vkCmdSetScissor)                           \
+  X(vkCmdSetDepthCompareOp)                    \
+  X(vkCmdClearDepthStencilImage)               \
   X(vkCmdBindPipeline)                         \
   X(vkCmdBindIndexBuffer)                      \
   X(vkCmdPushConstants)                        \

@@ -29,6 +29,7 @@ struct SurfaceFrame {
   // The view. Its height (position.z) must be the refraction table's observer height (within 5%,
   // atmosphere::kNearbyEyeHeight): the table's rays start there.
   CameraGpu camera{};
+  glm::dvec3 eye_position{0.0, 0.0, 10.0};  // the camera's position in double (the waves' phase far from the origin)
   glm::dvec3 sun_direction{0.0, 0.0, 1.0};  // true (unrefracted) direction to the sun's centre, unit
   SunLight sun;                             // sun_light(turbidity, sun elevation)
   glm::dvec3 sky_irradiance{0.0};           // sky_irradiance(cooked sky)
@@ -41,11 +42,16 @@ struct SurfaceFrame {
   // Quality: shade every pixel (the per-pixel normal resolves waves down to the pixel) or every grid vertex (waves
   // between the pixel and the cell go into the BRDF variance; ~25x cheaper at 6 px cells: the lavapipe setting).
   bool per_pixel_shading = false;
+  // The depth buffer's convention (Camera::depth_projection, Camera::reversed_z), and whether it already holds the
+  // host's opaque geometry (loaded and tested against; else cleared to the far value).
+  glm::dvec2 depth_projection{1.0, -0.05};
+  bool reversed_z = false;
+  bool depth_holds_host_geometry = false;
 };
 
 struct SurfaceOutputs {
   graph::ImageHandle hdr;    // the target with the sea drawn (alpha 0 on sea pixels, untouched elsewhere)
-  graph::ImageHandle depth;  // D32: 1 - near / view depth on sea pixels, 1 elsewhere (cleared by this pass)
+  graph::ImageHandle depth;  // D32 in the frame's convention: the sea's depth, the far value (or the host's) elsewhere
   std::uint32_t triangles = 0;
 };
 

@@ -68,10 +68,14 @@ class MORGANA_API OceanWaves {
   void set_amplitudes(const Spectrum& spectrum, const std::vector<Cascade>& cascades,
                       const std::vector<std::vector<std::complex<double>>>& h0, double choppiness);
 
-  // Adds the ocean passes for simulated time t (s, [0, 4.29e9)); call bind() before executing the plan.
+  // Adds the ocean passes for simulated time t (s, [0, 4.29e9)); call bind() before executing the plan. A second
+  // view of the same frame (FrameLoop index) at the same time reads the field the first one computed: no
+  // passes (the views' command buffers are submitted in the order they were recorded).
   OceanWavesOutputs add(graph::Graph& g, double time_s);
   // Binds the persistent buffers and the image imported by the last add().
   void bind(Executor& executor) const;
+  // Whether the last add() reused a field computed earlier in its frame.
+  bool reused_field() const { return reused_; }
 
   const std::vector<Cascade>& cascades() const { return cascades_; }
 
@@ -85,6 +89,17 @@ class MORGANA_API OceanWaves {
   std::vector<Cascade> cascades_;
   double choppiness_ = 1;
   OceanWavesOutputs outputs_;
+  // One computed field per frame in flight, for the frame's other views.
+  struct FieldSlot {
+    Image image;
+    std::uint64_t frame = 0, generation = 0;
+    double time_s = -1.0;
+  };
+  std::vector<FieldSlot> fields_;
+  std::uint64_t generation_ = 0;  // counts the sea's changes: a field of an older sea is never reused
+  graph::ImageHandle field_handle_;
+  const FieldSlot* bound_field_ = nullptr;
+  bool reused_ = false;
   bool has_settings_ = false;
   OceanWavesSettings settings_;
 };

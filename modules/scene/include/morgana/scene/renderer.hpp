@@ -12,15 +12,18 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "morgana/engine/camera.hpp"
 #include "morgana/engine/context.hpp"
 #include "morgana/engine/export.hpp"
 #include "morgana/engine/frame_loop.hpp"
 #include "morgana/engine/resources.hpp"
 #include "morgana/engine/timing.hpp"
 #include "morgana/scene/scene.hpp"
+#include "morgana/tonemap/tonemapper.hpp"
 
 namespace morgana::scene {
 
@@ -33,6 +36,41 @@ struct FrameTarget {
   VkPipelineStageFlags2 next_stage = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;  // the host's next use of the image
   VkAccessFlags2 next_access = VK_ACCESS_2_MEMORY_READ_BIT;
   bool hdr_output = false;  // write linear radiance (no tone mapping): for EXR output
+  // The host's view (position, orientation, projection, jitter, depth convention; Camera::from_matrices takes its
+  // matrices); none: the scene's camera at the target's size. Its aspect must be the target's.
+  std::optional<morgana::Camera> camera;
+};
+
+// The split frame's first half (record_scene): sky, sun and sea as linear HDR radiance and depth, into the host's
+// images, so that the host can draw its own geometry into them before record_display. HDR alpha is 0 on sea
+// pixels, 1 on sky (a sea mask). Depth follows the camera's convention (near plane, far plane or infinite,
+// reversed-Z): the sea's depth, the far value elsewhere, so host geometry drawn with the same matrices and a
+// depth test is hidden where the sea is in front of it (its submerged part) and covers sky and sea elsewhere.
+struct SceneTarget {
+  ImageRef hdr;    // VK_FORMAT_R16G16B16A16_SFLOAT, usage COLOR_ATTACHMENT | SAMPLED (| STORAGE not needed)
+  ImageRef depth;  // VK_FORMAT_D32_SFLOAT, usage DEPTH_STENCIL_ATTACHMENT (| SAMPLED to read it), the same size
+  VkImageLayout hdr_layout_before = VK_IMAGE_LAYOUT_UNDEFINED;    // previous contents are overwritten
+  VkImageLayout depth_layout_before = VK_IMAGE_LAYOUT_UNDEFINED;
+  // Left for the host's geometry pass: as attachments, visible to its colour and depth stages.
+  VkImageLayout hdr_layout_after = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  VkImageLayout depth_layout_after = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  VkPipelineStageFlags2 next_stage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT |
+                                     VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT |
+                                     VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+  VkAccessFlags2 next_access = VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT |
+                               VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
+                               VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+  std::optional<morgana::Camera> camera;  // as FrameTarget::camera
+};
+
+// The split frame's second half (record_display): the HDR image record_scene wrote (and the host drew into),
+// exposed and tone-mapped into a FrameTarget.
+struct DisplaySource {
+  ImageRef hdr;
+  VkImageLayout layout_before = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  VkPipelineStageFlags2 stage_before = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;  // the host's last write
+  VkAccessFlags2 access_before = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+  VkImageLayout layout_after = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
 };
 
 // Refraction tables for a new eye height: built before the frame (deterministic; offline rendering, tests) or on
@@ -77,6 +115,20 @@ class MORGANA_API Renderer {
   // The same for a caller that waits for each frame before recording the next (offline rendering): each call is
   // a new frame, all earlier ones completed (two views in one frame need the FrameInfo overload).
   void record(VkCommandBuffer cmd, const FrameTarget& target, bool time = false);
+  // The split frame: record_scene (sky, sun, sea into the host's HDR and depth), the host's own drawing, then
+  // record_display (exposure, tone mapping) — same frame index, in this order, in one or two command buffers
+  // submitted in order. Like record(), they never throw once recording began: errors skip the frame.
+  void record_scene(VkCommandBuffer cmd, const SceneTarget& target, const FrameInfo& frame, bool time = false);
+  void record_display(VkCommandBuffer cmd, const DisplaySource& source, const FrameTarget& target,
+                      const FrameInfo& frame, bool time = false);
+  // The factor morgana's radiance is multiplied by before it is written to the HDR image; host radiance written
+  // between record_scene and record_display must be multiplied by it too. 1: the HDR image holds radiance in the
+  // sky model's units (docs/integration.md).
+  double pre_exposure() const;
+  // The exposure in use (EV100, the exposure scale, the metered luminance): as the GPU last wrote it, so after
+  // the frames you have waited for; read without waiting. Before any completed frame: zeros.
+  tonemap::Stats exposure() const;
+
   // The host has waited for frames 0 .. count - 1 (after its last fence at teardown).
   void frames_completed(uint64_t count);
   // Blocks until the refraction table of the scene's eye height is built (asynchronous mode).

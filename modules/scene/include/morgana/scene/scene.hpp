@@ -51,6 +51,8 @@ struct Camera {
   double yaw_deg = 270.0;   // view azimuth, clockwise from north
   double pitch_deg = 2.0;   // view elevation of the image centre
   double fov_deg = 50.0;    // vertical field of view
+  double roll_deg = 0.0;    // bank about the view axis, positive right
+  double x_m = 0.0, y_m = 0.0;  // eye position east and north of the origin (the waves are fixed in the world)
 };
 
 struct Tonemap {
