@@ -24,20 +24,27 @@ glm::dvec3 Camera::right() const {
 }
 glm::dvec3 Camera::up() const { return glm::cross(right(), forward()); }
 
-CameraGpu Camera::gpu() const {
+Camera::Pinhole Camera::pinhole() const {
   const double t = std::tan(0.5 * fov_y);
-  const glm::dvec3 right_scaled = right() * t * aspect, up_scaled = up() * t;
+  Pinhole p;
+  p.right = right() * t * aspect;
+  p.up = up() * t;
   const double width_px = height_px * aspect;
   const glm::dvec2 axis_ndc = principal_ndc + 2.0 * jitter_px / glm::dvec2(width_px, double(height_px));
-  const glm::dvec3 centre_ray = forward() - axis_ndc.x * right_scaled + axis_ndc.y * up_scaled;
-  return {glm::vec4(glm::vec3(right_scaled), 0.0f), glm::vec4(glm::vec3(up_scaled), 0.0f),
-          glm::vec4(glm::vec3(centre_ray), 0.0f), glm::vec4(glm::vec3(position), float(fov_y / height_px))};
+  p.centre_ray = forward() - axis_ndc.x * p.right + axis_ndc.y * p.up;
+  return p;
+}
+
+CameraGpu Camera::gpu() const {
+  const Pinhole p = pinhole();
+  return {glm::vec4(glm::vec3(p.right), 0.0f), glm::vec4(glm::vec3(p.up), 0.0f),
+          glm::vec4(glm::vec3(p.centre_ray), 0.0f), glm::vec4(glm::vec3(position), float(fov_y / height_px))};
 }
 
 glm::dvec3 Camera::ray(glm::dvec2 uv) const {
-  const CameraGpu g = gpu();
+  const Pinhole p = pinhole();
   const glm::dvec2 ndc = uv * 2.0 - 1.0;
-  return glm::normalize(glm::dvec3(g.centre_ray) + ndc.x * glm::dvec3(g.right) - ndc.y * glm::dvec3(g.up));
+  return glm::normalize(p.centre_ray + ndc.x * p.right - ndc.y * p.up);
 }
 
 glm::dvec2 Camera::depth_projection() const {

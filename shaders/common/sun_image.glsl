@@ -16,6 +16,13 @@
 
 const int SUN_MAX_BANDS = 24;
 
+// The sun's true position and angular size (rad).
+struct SunDisc {
+  real true_altitude;
+  real azimuth;
+  real angular_radius;
+};
+
 struct SunBandGpu {
   vec4 rgb_optical_depth;  // xyz: K_b * linear-sRGB weight of the band; w: tau_b
   vec4 limb012_row;        // xyz: limb darkening c0..c2 (normalised: sum c_i = 1); w: the band's table row
@@ -33,15 +40,15 @@ real sun_angular_distance(real altitude_a, real azimuth_a, real altitude_b, real
 }
 
 // Linear sRGB radiance that band `band` adds for a ray whose table sample is `ray` (true altitude, status, air
-// mass, minimum height) seen at azimuth `view_azimuth`. sun = (true altitude, azimuth, angular radius, unused).
+// mass, minimum height) seen at azimuth `view_azimuth`.
 // Only escaped rays can see the sun: sea and trapped rays give nothing. The disc edge is anti-aliased over one
 // pixel (`pixel_angle`, rad, > 0) of true angle.
-vec3 sun_band_radiance(IN(SunBandGpu) band, IN(vec4) ray, real view_azimuth, IN(vec4) sun, real pixel_angle) {
+vec3 sun_band_radiance(IN(SunBandGpu) band, IN(vec4) ray, real view_azimuth, IN(SunDisc) sun, real pixel_angle) {
   if (ray.y != REFRACTION_ESCAPED) return vec3(0.0);
-  real gamma = sun_angular_distance(ray.x, view_azimuth, sun.x, sun.y);
-  real coverage = clamp(0.5 + (sun.z - gamma) / pixel_angle, 0.0, 1.0);
+  real gamma = sun_angular_distance(ray.x, view_azimuth, sun.true_altitude, sun.azimuth);
+  real coverage = clamp(0.5 + (sun.angular_radius - gamma) / pixel_angle, 0.0, 1.0);
   if (coverage <= 0.0) return vec3(0.0);
-  real mu = solar_disc_mu(min(gamma, sun.z), sun.z);
+  real mu = solar_disc_mu(min(gamma, sun.angular_radius), sun.angular_radius);
   real limb = solar_limb_darkening(vec3(band.limb012_row.x, band.limb012_row.y, band.limb012_row.z),
                                    vec3(band.limb345.x, band.limb345.y, band.limb345.z), mu);
   real radiance = coverage * limb * exp(-band.rgb_optical_depth.w * ray.z);
@@ -80,7 +87,7 @@ vec4 sun_refraction_sample(int i, float apparent) {
 
 // Linear sRGB radiance of the sun's refracted images along a world direction (unit, +z up; at the observer).
 // Every image (multiple images, inverted slices, the omega foot, the green rim) comes out of the per-band lookup.
-vec3 sun_image_radiance(vec3 direction, vec4 sun, float pixel_angle) {
+vec3 sun_image_radiance(vec3 direction, SunDisc sun, float pixel_angle) {
   float apparent = asin(clamp(direction.z, -1.0, 1.0));
   float azimuth = (direction.x == 0.0 && direction.y == 0.0) ? 0.0 : atan(direction.x, direction.y);
   vec3 rgb = vec3(0.0);

@@ -19,12 +19,12 @@ const float sun_lobe_cutoff = 60.0;
 // sea_dx, sea_dy: world-space derivatives of the sea point across the footprint (the columns of J).
 vec3 ocean_shade(vec2 sea_offset, vec3 view_in, vec2 geometry, float foam, vec2 sea_dx, vec2 sea_dy) {
   vec3 v = normalize(view_in);
-  vec2 wind_along = surface.wind.xy, wind_across = vec2(-surface.wind.y, surface.wind.x);
+  vec2 wind_along = surface.downwind, wind_across = vec2(-surface.downwind.y, surface.downwind.x);
   float footprint_along = ocean_footprint_length(sea_dx, sea_dy, wind_along);
   float footprint_across = ocean_footprint_length(sea_dx, sea_dy, wind_across);
 
   vec2 slope_wind = vec2(0.0), choppy = vec2(0.0);
-  vec2 sigma_sq = surface.unresolved.xy;
+  vec2 sigma_sq = surface.unresolved_slope_variance;
   int cascades = ocean_cascade_count();
   for (int c = 0; c < cascades; ++c) {
     float w_along = cascade_weight(c, footprint_along), w_across = cascade_weight(c, footprint_across);
@@ -34,7 +34,7 @@ vec3 ocean_shade(vec2 sea_offset, vec3 view_in, vec2 geometry, float foam, vec2 
     sigma_sq += vec2(ocean_filtered_variance(surface.resolved_along[c], w_along),
                      ocean_filtered_variance(surface.resolved_across[c], w_across));
   }
-  sigma_sq = max(sigma_sq, vec2(surface.unresolved.z));
+  sigma_sq = max(sigma_sq, vec2(surface.variance_floor));
   vec2 slope_world = slope_wind.x * wind_along + slope_wind.y * wind_across;
   vec3 n = normalize(ocean_surface_normal(vec4(0.0), vec4(slope_world, choppy)));
   vec3 t_along = normalize(vec3(wind_along, 0.0) - n * dot(n, vec3(wind_along, 0.0)));
@@ -52,8 +52,8 @@ vec3 ocean_shade(vec2 sea_offset, vec3 view_in, vec2 geometry, float foam, vec2 
   vec3 sky_direction = vec3(r_azimuth * cos(reflected_apparent), sin(reflected_apparent));
   float sigma_view = sqrt(ocean_variance_along(v_t, sigma_sq));
   float mean_fresnel = ocean_mean_fresnel(v_t.z, sigma_view);
-  vec3 sky = mean_fresnel * sample_sky(sky_texture, sky_direction, surface.sun_direction.xyz);
-  vec3 water = (1.0 - mean_fresnel) * surface.sea_colour.rgb * surface.sky_irradiance.rgb / OCEAN_PI;
+  vec3 sky = mean_fresnel * sample_sky(sky_texture, sky_direction, surface.sun_direction);
+  vec3 water = (1.0 - mean_fresnel) * surface.sea_colour * surface.sky_irradiance / OCEAN_PI;
 
   // Sun (eq. 3.14 integrated over the refracted sun's image, row by row through the refraction table). The
   // reflected ray reaches the observer's height about 2 d further on, where the sun stands 2 d / R higher.
@@ -65,9 +65,9 @@ vec3 ocean_shade(vec2 sea_offset, vec3 view_in, vec2 geometry, float foam, vec2 
     vec2 sun_horizontal = sun_horizontal_length > 1e-6 ? surface.sun_direction.xy / sun_horizontal_length
                                                        : vec2(0.0, 1.0);
     vec2 view_horizontal = length(v.xy) > 1e-6 ? -normalize(v.xy) : sun_horizontal;
-    float shift = 2.0 * geometry.y / surface.horizon.y * dot(sun_horizontal, view_horizontal);
-    float sun_altitude = surface.sun_direction.w + shift;
-    float lowest = surface.sun_image.x + shift, highest = surface.sun_image.y + shift;
+    float shift = 2.0 * geometry.y / surface.earth_radius * dot(sun_horizontal, view_horizontal);
+    float sun_altitude = surface.sun_true_altitude + shift;
+    float lowest = surface.sun_image_altitudes.x + shift, highest = surface.sun_image_altitudes.y + shift;
     vec3 l, along_row;
     float centre = 0.5 * (lowest + highest);
     ocean_row_direction(centre - bending, sun_horizontal, to_tangent, l, along_row);
@@ -79,7 +79,7 @@ vec3 ocean_shade(vec2 sea_offset, vec3 view_in, vec2 geometry, float foam, vec2 
                 + abs(ocean_facet_slope_rate(v_t, l, along_row)) * surface.sun_angular_radius;
     vec2 reach_sq = sigma_sq + extent * extent;
     float mahalanobis = slope_centre.x * slope_centre.x / reach_sq.x + slope_centre.y * slope_centre.y / reach_sq.y;
-    int taps = sun_taps * int(surface.sun_image.w > 0.5) * int(mahalanobis < sun_lobe_cutoff) * int(l.z > 0.0);
+    int taps = sun_taps * int(surface.sun_image_visible > 0.5) * int(mahalanobis < sun_lobe_cutoff) * int(l.z > 0.0);
     vec3 rows = vec3(0.0);
     for (int k = 0; k < taps; ++k) {
       float apparent, weight, half_width;
@@ -95,8 +95,8 @@ vec3 ocean_shade(vec2 sea_offset, vec3 view_in, vec2 geometry, float foam, vec2 
 
   // Whitecaps: a diffuse white lit by the sky and the sun.
   float sun_solid_angle = OCEAN_PI * surface.sun_angular_radius * surface.sun_angular_radius;
-  vec3 irradiance = surface.sky_irradiance.rgb + surface.sun_radiance.rgb * sun_solid_angle * max(surface.sun_direction.z, 0.0);
-  vec3 whitecap = surface.sea_colour.w * irradiance / OCEAN_PI;
+  vec3 irradiance = surface.sky_irradiance + surface.sun_radiance * sun_solid_angle * max(surface.sun_direction.z, 0.0);
+  vec3 whitecap = surface.foam_albedo * irradiance / OCEAN_PI;
   // The target is RGBA16F: keep the sun's reflection at its largest finite value rather than infinity.
   return min(mix(sky + water + sun, whitecap, clamp(foam, 0.0, 1.0)), vec3(65504.0));
 }

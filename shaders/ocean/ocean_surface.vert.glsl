@@ -25,30 +25,30 @@ layout(location = 3) out float out_foam;     // whitecap coverage
 const float steepest = 1.5707;  // rad: a ray straight down keeps a finite tangent
 
 void main() {
-  int columns = int(surface.grid.x);
-  vec2 uv = surface.grid_uv.xy + vec2(gl_VertexIndex % columns, gl_VertexIndex / columns) * surface.grid_uv.zw;
+  int columns = int(surface.grid_size.x);
+  vec2 uv = surface.grid_origin_uv + vec2(gl_VertexIndex % columns, gl_VertexIndex / columns) * surface.grid_step_uv;
   vec3 ray = camera_ray(surface.camera, uv);
   float horizontal_length = length(ray.xy);
   vec2 horizontal = horizontal_length > 1e-6 ? ray.xy / horizontal_length : vec2(0.0, 1.0);
-  float apparent = clamp(asin(clamp(ray.z, -1.0, 1.0)), -steepest, surface.horizon.x);
+  float apparent = clamp(asin(clamp(ray.z, -1.0, 1.0)), -steepest, surface.sea_horizon);
 
   // Where the ray meets the sea: the table gives the elevation e there (<= 0); a ray whose elevation goes from
   // `apparent` to e while it descends the observer's height h0 covers d = 2 h0 / (tan|apparent| + tan|e|)
   // (exact for a straight ray, and for a ray of constant curvature relative to the Earth at small angles). At the
   // sea horizon e = 0: the grazing ray, d = the refracted horizon's distance.
   float elevation = max(ocean_sea_elevation(refraction_table, surface_sun(), apparent), -steepest);
-  float h0 = surface.grid.w;
+  float h0 = surface.observer_height;
   float mean_tangent = max(0.5 * (tan(-apparent) + tan(-elevation)), h0 / 2e6);  // d <= 2000 km (ducts)
   float distance = h0 / mean_tangent;
   vec2 sea_offset = horizontal * distance;
   // Along-view length of a grid cell on the sea, |dd/d(apparent)| x cell angle (d^2 / h0 at small angles).
   float cos_apparent = cos(apparent);
-  float cell = h0 * surface.grid.z / max(mean_tangent * mean_tangent * cos_apparent * cos_apparent, 1e-30);
+  float cell = h0 * surface.grid_cell_angle / max(mean_tangent * mean_tangent * cos_apparent * cos_apparent, 1e-30);
 
   vec3 displacement = vec3(0.0);
   vec4 slope = vec4(0.0);
   float choppy_xy = 0.0;
-  float filtered_variance = surface.unresolved.x + surface.unresolved.y;
+  float filtered_variance = surface.unresolved_slope_variance.x + surface.unresolved_slope_variance.y;
   int cascades = ocean_cascade_count();
   for (int c = 0; c < cascades; ++c) {
     float w = cascade_weight(c, cell);
@@ -61,8 +61,8 @@ void main() {
   }
   // The Jacobian's spread from the filtered-out waves: its derivative terms have about choppiness^2 x the slope
   // variance (Dupuy & Bruneton 2012 treat the unresolved Jacobian as Gaussian).
-  float jacobian_sigma = surface.wind.z * sqrt(filtered_variance);
-  float foam = ocean_foam_coverage(ocean_jacobian(vec4(0.0, 0.0, 0.0, choppy_xy), slope), surface.wind.w, jacobian_sigma);
+  float jacobian_sigma = surface.choppiness * sqrt(filtered_variance);
+  float foam = ocean_foam_coverage(ocean_jacobian(vec4(0.0, 0.0, 0.0, choppy_xy), slope), surface.foam_jacobian, jacobian_sigma);
 
   // Drawn on the apparent ray at the sea point's distance: the vertex lands exactly on its pixel, with the waves'
   // displacement added in the local frame.
@@ -70,14 +70,14 @@ void main() {
   vec3 position = eye + vec3(horizontal * distance, distance * tan(apparent)) + displacement;
   vec3 relative = position - eye;
   vec3 clip = camera_project(surface.camera, relative);
-  gl_Position = vec4(clip.xy, surface.depth.x * clip.z + surface.depth.y, clip.z);  // the host's depth convention
+  gl_Position = vec4(clip.xy, surface.depth_projection.x * clip.z + surface.depth_projection.y, clip.z);  // the host's depth convention
 
   vec3 view = vec3(-horizontal * cos(elevation), -sin(elevation));
   vec2 geometry = vec2(elevation - apparent, distance);
 #ifdef OCEAN_VERTEX_LIGHTING
   // The footprint is the grid cell's: along the view and across it.
   out_radiance = ocean_shade(sea_offset, view, geometry, foam, horizontal * cell,
-                             vec2(horizontal.y, -horizontal.x) * distance * surface.grid.z);
+                             vec2(horizontal.y, -horizontal.x) * distance * surface.grid_cell_angle);
 #else
   out_sea_offset = sea_offset;
   out_view = view;

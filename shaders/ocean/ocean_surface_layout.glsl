@@ -1,34 +1,48 @@
 // The surface pass's uniform block (std140), mirrored by morgana::ocean::SurfaceUniforms
 // (modules/ocean/src/surface_uniforms.hpp). Frame: world (x east, y north, z up, metres); "wind frame" = (downwind,
-// across wind). The grid is rows x columns of vertices in screen uv from (grid_origin) with steps grid_step.
+// across wind). The grid is rows x columns of vertices in screen uv from grid_origin_uv with steps grid_step_uv.
 #include "common/camera.glsl"
 
+// std140: each vec3 or vec2 pair is followed by the scalars that fill its 16 bytes, so the block has no padding.
 struct OceanSurfaceUniforms {
   CameraGpu camera;
-  vec4 sun_direction;     // xyz: true direction to the sun's centre (unit); w: its true altitude (rad)
-  vec4 sun_radiance;      // rgb: disc radiance extinguished at the reference air mass; w: that air mass
-  vec3 sun_optical_depth; // extinction per unit relative air mass
-  float sun_angular_radius;  // rad (std140 packs it after the vec3: the pair is one vec4's 16 bytes)
-  vec4 sun_image;         // x, y: apparent-altitude interval of the sun's image (rad); z: table row; w: 1 if any
-  vec4 sky_irradiance;    // rgb: irradiance of the sky on the sea (sky units x sr); w: unused
-  vec4 sea_colour;        // rgb: water-body reflectance (L_sea = colour E / pi, eq. 3.18); w: foam albedo
-  vec4 wind;              // xy: downwind unit vector; z: choppiness; w: Jacobian below which waves break (foam)
-  vec4 grid;              // x: columns, y: rows, z: cell angular size (rad), w: observer height (m)
-  vec4 grid_uv;           // xy: uv of vertex (0, 0); zw: uv step per column / row
-  vec4 horizon;           // x: sea horizon (apparent altitude, rad); y: Earth radius (m)
-  vec4 axis_start;        // refraction table axis (common/refraction_table.glsl)
+  vec3 sun_direction;        // true direction to the sun's centre (unit)
+  float sun_true_altitude;   // rad
+  vec3 sun_radiance;         // disc radiance extinguished at the reference air mass
+  float sun_reference_air_mass;
+  vec3 sun_optical_depth;    // extinction per unit relative air mass
+  float sun_angular_radius;  // rad
+  vec2 sun_image_altitudes;  // apparent-altitude interval of the sun's images (rad)
+  float sun_table_row;       // the table row (band) the sea's sun lookups use
+  float sun_image_visible;   // 1 if the interval holds any image, else 0
+  vec3 sky_irradiance;       // irradiance of the sky on the sea (sky units x sr)
+  float foam_albedo;
+  vec3 sea_colour;           // water-body reflectance (L_sea = colour E / pi, eq. 3.18)
+  float choppiness;          // the waves' lambda
+  vec2 downwind;             // unit vector the wind blows towards
+  float foam_jacobian;       // Jacobian below which waves break (foam)
+  float observer_height;     // m: the refraction table's, where the rays start
+  vec2 grid_size;            // columns, rows of grid vertices
+  float grid_cell_angle;     // rad: a cell's angular size
+  float sea_horizon;         // apparent altitude of the sea horizon (rad)
+  vec2 grid_origin_uv;       // uv of vertex (0, 0)
+  vec2 grid_step_uv;         // uv step per column / row
+  vec4 axis_start;           // refraction table axis (common/refraction_table.glsl), per segment
   vec4 axis_step;
   vec4 axis_first_texel;
-  vec4 axis_end;          // x: end (rad), y: last texel
-  vec4 bennett;           // pressure (hPa), temperature (degC), refraction scale, air-mass scale of the row
-  vec4 unresolved;        // xy: slope variance beyond the cascades (wind frame); z: variance floor; w: unused
-  vec4 patch_m;           // per cascade (up to 4)
-  vec4 wavelength_m;      // per cascade: representative wavelength for the filters (eqs. 3.8, 3.10)
-  vec4 resolved_along;    // per cascade: resolved slope variance along the wind
-  vec4 resolved_across;   // per cascade: across the wind
-  vec4 depth;             // xy: z_clip = x w + y, the host's depth buffer convention (Camera::depth_projection)
-  vec4 eye_patch_x;       // per cascade: the eye's world x / patch_m, its fraction (computed in double)
-  vec4 eye_patch_y;       // the same for y
+  float axis_end;            // rad
+  float axis_last_texel;
+  float earth_radius;        // m
+  float variance_floor;      // slope variance floor of the BRDF
+  vec4 bennett;              // pressure (hPa), temperature (degC), refraction scale, air-mass scale of the row
+  vec2 unresolved_slope_variance;  // beyond the cascades (wind frame: along, across)
+  vec2 depth_projection;     // z_clip = x w + y, the host's depth buffer convention (Camera::depth_projection)
+  vec4 patch_m;              // per cascade (up to 4)
+  vec4 wavelength_m;         // per cascade: representative wavelength for the filters (eqs. 3.8, 3.10)
+  vec4 resolved_along;       // per cascade: resolved slope variance along the wind
+  vec4 resolved_across;      // per cascade: across the wind
+  vec4 eye_patch_x;          // per cascade: the eye's world x / patch_m, its fraction (computed in double)
+  vec4 eye_patch_y;          // the same for y
 };
 
 layout(std140, set = 0, binding = 0) uniform SurfaceBlock { OceanSurfaceUniforms surface; };
@@ -45,21 +59,21 @@ RefractionAxis surface_axis() {
   axis.start = surface.axis_start;
   axis.step = surface.axis_step;
   axis.first_texel = surface.axis_first_texel;
-  axis.end = surface.axis_end.x;
-  axis.last_texel = surface.axis_end.y;
+  axis.end = surface.axis_end;
+  axis.last_texel = surface.axis_last_texel;
   return axis;
 }
 
 OceanSunImage surface_sun() {
   OceanSunImage sun;
   sun.axis = surface_axis();
-  sun.row = int(surface.sun_image.z);
+  sun.row = int(surface.sun_table_row);
   sun.bennett = surface.bennett;
-  sun.observer_height = surface.grid.w;
-  sun.true_altitude = surface.sun_direction.w;
+  sun.observer_height = surface.observer_height;
+  sun.true_altitude = surface.sun_true_altitude;
   sun.angular_radius = surface.sun_angular_radius;
-  sun.radiance = surface.sun_radiance.rgb;
-  sun.reference_air_mass = surface.sun_radiance.w;
+  sun.radiance = surface.sun_radiance;
+  sun.reference_air_mass = surface.sun_reference_air_mass;
   sun.optical_depth = surface.sun_optical_depth;
   return sun;
 }

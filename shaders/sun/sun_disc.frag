@@ -15,7 +15,7 @@
 // 96 bytes with the quad (sun_disc.vert); host mirror: modules/sun/src/gpu_layout.hpp (DiscPush).
 layout(push_constant) uniform DiscPush {
   CameraGpu camera;  // position.w: pixel angular size (rad)
-  vec4 sun;          // true altitude, azimuth, angular radius (rad), unused
+  SunDisc sun;       // std430: 12 bytes at offset 64; the quad's rectangle follows at 80 (sun_disc.vert)
 } pc;
 
 layout(location = 0) in vec2 uv;

@@ -113,6 +113,9 @@ OceanWavesOutputs OceanWaves::add(graph::Graph& g, double time_s) {
   const std::uint64_t frame = ctx_.frames().frame().index;
   const ImageDesc field_desc{n, n, uint32_t(kFieldFormat), 1, plane_count};
   const ImportState sampled{kLayoutShaderReadOnly, kStageVertexShader | kStageFragmentShader, kAccessShaderSampledRead};
+  // A cache: its passes are culled when nothing in this frame samples it.
+  const ImportState kept_for_views{kLayoutShaderReadOnly, kStageVertexShader | kStageFragmentShader,
+                                   kAccessShaderSampledRead, false};
   OceanWavesOutputs outputs = outputs_;
 
   // Another view of this frame at this time: its field is already computed.
@@ -135,8 +138,11 @@ OceanWavesOutputs OceanWaves::add(graph::Graph& g, double time_s) {
       ctx_.frames().release_later([ctx = &ctx_, old = slot->image]() mutable { destroy(*ctx, old); });
     slot->image = create_image(ctx_, {{n, n}, kFieldFormat, VK_IMAGE_USAGE_SAMPLED_BIT, 1, plane_count});
   }
-  *slot = {slot->image, frame, generation_, time_s};
+  // Valid for other views only once its copy pass has been recorded (not culled).
+  *slot = {slot->image, frame, generation_, -1.0};
   bound_field_ = slot;
+  const std::size_t slot_index = std::size_t(slot - fields_.data());
+  const std::uint64_t generation = generation_;
 
   const ImportState read{kLayoutUndefined, kStageComputeShader, kAccessNone};
   const ImportState left_for_later{kLayoutUndefined, kStageComputeShader, kAccessNone, false};  // culled if unread
@@ -173,7 +179,7 @@ OceanWavesOutputs OceanWaves::add(graph::Graph& g, double time_s) {
 
   // Storage-image writes are 3-4x slower than buffer writes on lavapipe (docs/lavapipe.md): the FFT writes buffers
   // and one copy moves every plane into its layer.
-  const ImageHandle image = field_handle_ = g.import_image("ocean field", field_desc, {}, sampled);
+  const ImageHandle image = field_handle_ = g.import_image("ocean field", field_desc, {}, kept_for_views);
   ImageHandle written;
   g.add_pass(
       "ocean field image", PassKind::Transfer,
@@ -181,7 +187,10 @@ OceanWavesOutputs OceanWaves::add(graph::Graph& g, double time_s) {
         b.read(fields, Use::TransferSrc);
         written = b.write(image, Use::TransferDst);
       },
-      [fields, image, n, plane_count, plane_bytes](const PassContext& pc) {
+      [this, fields, image, n, plane_count, plane_bytes, slot_index, frame, generation, time_s](const PassContext& pc) {
+        fields_[slot_index].frame = frame;
+        fields_[slot_index].generation = generation;
+        fields_[slot_index].time_s = time_s;
         std::vector<VkBufferImageCopy> copies(plane_count);
         for (std::uint32_t layer = 0; layer < plane_count; ++layer) {
           copies[layer].bufferOffset = layer * plane_bytes;

@@ -24,8 +24,6 @@ std::size_t band_row(const atmosphere::RefractionTable& table) {
   return best;
 }
 
-glm::vec4 vec4_of(const glm::dvec3& v, double w) { return glm::vec4(glm::vec3(v), float(w)); }
-
 void validate_frame(const SurfaceFrame& f, const atmosphere::RefractionTable& table) {
   require_range("sea colour (r)", f.sea_colour.r, 0, 1);
   require_range("sea colour (g)", f.sea_colour.g, 0, 1);
@@ -41,9 +39,10 @@ void validate_frame(const SurfaceFrame& f, const atmosphere::RefractionTable& ta
   require_range("camera height (m) vs the refraction table's observer", f.camera.position.z, h0 / tolerance - 1e-3,
                 h0 * tolerance + 1e-3);
   if (h0 <= 0) throw InputError("refraction table: observer height must be > 0 m for a sea surface");
-  require_range("eye position x (m)", f.eye_position.x, -1e7, 1e7);
-  require_range("eye position y (m)", f.eye_position.y, -1e7, 1e7);
-  if (glm::length(f.eye_position - glm::dvec3(f.camera.position)) > 1.0 + 1e-6 * glm::length(f.eye_position))
+  const glm::dvec3 eye = f.eye_position.value_or(glm::dvec3(f.camera.position));
+  require_range("eye position x (m)", eye.x, -1e7, 1e7);
+  require_range("eye position y (m)", eye.y, -1e7, 1e7);
+  if (glm::length(eye - glm::dvec3(f.camera.position)) > 1.0 + 1e-6 * glm::length(eye))
     throw InputError("SurfaceFrame: eye_position must be the camera's position (in double)");
 }
 }  // namespace
@@ -70,47 +69,57 @@ SurfaceSetup surface_setup(const OceanWavesOutputs& waves, const atmosphere::Ref
   setup.grid = grid;
   setup.max_rows = std::max(max_rows, grid.rows);
   SurfaceUniforms& u = setup.uniforms;
+  const glm::dvec3 eye = frame.eye_position.value_or(glm::dvec3(camera.position));
   u.camera = camera;
   const double sun_altitude = std::asin(std::clamp(frame.sun_direction.z, -1.0, 1.0));
-  u.sun_direction = vec4_of(frame.sun_direction, sun_altitude);
-  u.sun_radiance = vec4_of(frame.sun.radiance, frame.sun.reference_air_mass);
+  u.sun_direction = glm::vec3(frame.sun_direction);
+  u.sun_true_altitude = float(sun_altitude);
+  u.sun_radiance = glm::vec3(frame.sun.radiance);
+  u.sun_reference_air_mass = float(frame.sun.reference_air_mass);
   u.sun_optical_depth = glm::vec3(frame.sun.optical_depth);
   u.sun_angular_radius = float(sky::kSolarRadius);
   // The apparent altitudes whose rays reach the sun's disc (one interval around all of its images).
   const auto intervals = table.apparent_intervals_imaging(row, sun_altitude - sky::kSolarRadius,
                                                           sun_altitude + sky::kSolarRadius);
-  if (!intervals.empty())
-    u.sun_image = glm::vec4(float(intervals.front()[0]), float(intervals.back()[1]), float(row), 1.0f);
-  else
-    u.sun_image = glm::vec4(0.0f, 0.0f, float(row), 0.0f);
-  u.sky_irradiance = vec4_of(frame.sky_irradiance, 0);
-  u.sea_colour = vec4_of(frame.sea_colour, frame.foam_albedo);
+  if (!intervals.empty()) u.sun_image_altitudes = {float(intervals.front()[0]), float(intervals.back()[1])};
+  u.sun_table_row = float(row);
+  u.sun_image_visible = intervals.empty() ? 0.0f : 1.0f;
+  u.sky_irradiance = glm::vec3(frame.sky_irradiance);
+  u.foam_albedo = float(frame.foam_albedo);
+  u.sea_colour = glm::vec3(frame.sea_colour);
+  u.choppiness = float(frame.choppiness);
   const double wind = waves.wind_direction_rad;
-  u.wind = glm::vec4(float(std::cos(wind)), float(std::sin(wind)), float(frame.choppiness), float(frame.foam_jacobian));
-  u.grid = glm::vec4(float(grid.columns), float(grid.rows), float(grid.cell_angle),
-                     float(table.settings.observer_height_m));
-  u.grid_uv = glm::vec4(float(grid.u0), float(grid.v0), float(grid.du), float(grid.dv));
-  u.horizon = glm::vec4(float(sea_horizon), float(kEarthRadius_m), 0.0f, 0.0f);
-  u.depth = glm::vec4(float(frame.depth_projection.x), float(frame.depth_projection.y), 0.0f, 0.0f);
+  u.downwind = {float(std::cos(wind)), float(std::sin(wind))};
+  u.foam_jacobian = float(frame.foam_jacobian);
+  u.observer_height = float(table.settings.observer_height_m);
+  u.grid_size = {float(grid.columns), float(grid.rows)};
+  u.grid_cell_angle = float(grid.cell_angle);
+  u.sea_horizon = float(sea_horizon);
+  u.grid_origin_uv = {float(grid.u0), float(grid.v0)};
+  u.grid_step_uv = {float(grid.du), float(grid.dv)};
+  u.earth_radius = float(kEarthRadius_m);
+  u.depth_projection = glm::vec2(frame.depth_projection);
   for (int k = 0; k < 4; ++k) {
     const bool used = k < int(table.axis.segments.size());
     u.axis_start[k] = float(used ? table.axis.segments[k].start : table.axis.end + 1.0);
     u.axis_step[k] = float(used ? table.axis.segments[k].step : 1.0);
     u.axis_first_texel[k] = float(used ? table.axis.segments[k].first_texel : 0);
   }
-  u.axis_end = glm::vec4(float(table.axis.end), float(table.axis.base_count - 1), 0.0f, 0.0f);
+  u.axis_end = float(table.axis.end);
+  u.axis_last_texel = float(table.axis.base_count - 1);
   u.bennett = glm::vec4(float(table.observer_pressure_hpa), float(table.observer_temperature_c),
                         float(table.bennett_scale[row]), float(table.air_mass_scale[row]));
-  u.unresolved = glm::vec4(float(std::max(waves.unresolved_slope_variance_wind.x, 0.0)),
-                           float(std::max(waves.unresolved_slope_variance_wind.y, 0.0)), float(kVarianceFloor), 0.0f);
+  u.unresolved_slope_variance = {float(std::max(waves.unresolved_slope_variance_wind.x, 0.0)),
+                                 float(std::max(waves.unresolved_slope_variance_wind.y, 0.0))};
+  u.variance_floor = float(kVarianceFloor);
   for (std::uint32_t c = 0; c < waves.cascade_count; ++c) {
     const Cascade& cascade = waves.cascades[c];
     // Filter on the shortest wave the cascade holds (its band's top, at most its Nyquist wave number): none of
     // its waves aliases once the weight is 0.
     const double shortest_k = std::min(cascade.band_high, pi * cascade.size / cascade.patch_m);
     u.patch_m[c] = float(cascade.patch_m);
-    u.eye_patch_x[c] = float(frame.eye_position.x / cascade.patch_m - std::floor(frame.eye_position.x / cascade.patch_m));
-    u.eye_patch_y[c] = float(frame.eye_position.y / cascade.patch_m - std::floor(frame.eye_position.y / cascade.patch_m));
+    u.eye_patch_x[c] = float(eye.x / cascade.patch_m - std::floor(eye.x / cascade.patch_m));
+    u.eye_patch_y[c] = float(eye.y / cascade.patch_m - std::floor(eye.y / cascade.patch_m));
     u.wavelength_m[c] = float(2 * pi / shortest_k);
     u.resolved_along[c] = float(waves.resolved_slope_variance_wind[c].x);
     u.resolved_across[c] = float(waves.resolved_slope_variance_wind[c].y);

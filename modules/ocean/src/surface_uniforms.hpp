@@ -1,8 +1,9 @@
 #pragma once
 // The surface pass's std140 uniform block, field for field as OceanSurfaceUniforms in
-// shaders/ocean/ocean_surface_layout.glsl (vec4s, or a vec3 and a float sharing 16 bytes, after the camera, so
-// std140 adds no padding).
+// shaders/ocean/ocean_surface_layout.glsl (each vec3 or vec2 pair followed by the scalars that fill its 16 bytes,
+// so std140 adds no padding).
 #include <cstddef>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 #include <vector>
@@ -15,14 +16,38 @@ namespace morgana::ocean::detail {
 
 struct SurfaceUniforms {
   CameraGpu camera;
-  glm::vec4 sun_direction, sun_radiance;
+  glm::vec3 sun_direction;
+  float sun_true_altitude;
+  glm::vec3 sun_radiance;
+  float sun_reference_air_mass;
   glm::vec3 sun_optical_depth;
   float sun_angular_radius;
-  glm::vec4 sun_image, sky_irradiance, sea_colour, wind, grid, grid_uv, horizon, axis_start, axis_step,
-      axis_first_texel, axis_end, bennett, unresolved, patch_m, wavelength_m, resolved_along, resolved_across, depth, eye_patch_x, eye_patch_y;
+  glm::vec2 sun_image_altitudes;
+  float sun_table_row, sun_image_visible;
+  glm::vec3 sky_irradiance;
+  float foam_albedo;
+  glm::vec3 sea_colour;
+  float choppiness;
+  glm::vec2 downwind;
+  float foam_jacobian, observer_height;
+  glm::vec2 grid_size;
+  float grid_cell_angle, sea_horizon;
+  glm::vec2 grid_origin_uv, grid_step_uv;
+  glm::vec4 axis_start, axis_step, axis_first_texel;
+  float axis_end, axis_last_texel, earth_radius, variance_floor;
+  glm::vec4 bennett;
+  glm::vec2 unresolved_slope_variance, depth_projection;
+  glm::vec4 patch_m, wavelength_m, resolved_along, resolved_across, eye_patch_x, eye_patch_y;
 };
-static_assert(sizeof(SurfaceUniforms) == 64 + 23 * 16);
-static_assert(offsetof(SurfaceUniforms, sun_image) == 64 + 3 * 16);  // the vec3 + float pair is one std140 vec4
+static_assert(sizeof(SurfaceUniforms) == 64 + 21 * 16);
+// std140 places a vec2 at a multiple of 8 and a vec3/vec4 at a multiple of 16: the C++ offsets must agree.
+static_assert(offsetof(SurfaceUniforms, sun_image_altitudes) == 64 + 3 * 16);
+static_assert(offsetof(SurfaceUniforms, downwind) == 64 + 6 * 16);
+static_assert(offsetof(SurfaceUniforms, grid_origin_uv) == 64 + 8 * 16);
+static_assert(offsetof(SurfaceUniforms, axis_start) == 64 + 9 * 16);
+static_assert(offsetof(SurfaceUniforms, bennett) == 64 + 13 * 16);
+static_assert(offsetof(SurfaceUniforms, unresolved_slope_variance) == 64 + 14 * 16);
+static_assert(offsetof(SurfaceUniforms, patch_m) == 64 + 15 * 16);
 
 struct SurfaceSetup {
   SurfaceUniforms uniforms{};

@@ -40,9 +40,13 @@ struct SkyDomePush {
 };
 static_assert(sizeof(SkyDomePush) == 128);  // the push-constant size every Vulkan device has
 
+struct SunDiscGpu {
+  float true_altitude, azimuth, angular_radius;  // rad (SunDisc of sun_image.glsl)
+};
 struct DiscPush {
   CameraGpu camera;
-  glm::vec4 sun;   // true altitude, azimuth, angular radius
+  SunDiscGpu sun;
+  float unused;    // sun_disc.vert's rectangle starts at 80
   glm::vec4 rect;  // u0, v0, u1, v1: the quad sun_disc.vert draws
 };
 static_assert(sizeof(DiscPush) == 96);

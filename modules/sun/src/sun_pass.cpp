@@ -94,11 +94,6 @@ ApparentBox SunPass::apparent_extent(const SunFrame& frame) const {
 
 bool SunPass::visible(const SunFrame& frame) const { return !apparent_extent(frame).empty; }
 
-glm::vec4 SunPass::sun_argument(const SunFrame& frame) {
-  return {float(frame.sun_elevation), float(frame.sun_azimuth), float(sky::kSolarRadius), 0.0f};
-}
-
-
 double SunPass::sky_sun_elevation(double true_elevation) const {
   if (!table_) throw Error("SunPass: set_table() first");
   const std::size_t green = green_band(table_->bands_nm);
@@ -132,7 +127,8 @@ graph::ImageHandle SunPass::add(graph::Graph& graph, graph::ImageHandle refracti
                               glm::ivec4(dome.row_windows, 0), glm::vec4(float(dome.skirt), 0.0f, 0.0f, 0.0f)};
   const uint32_t dome_vertices = uint32_t(6 * dome.cells());
   const ScreenRect disc = screen_rect(frame.camera, apparent_extent(frame));
-  const DiscPush disc_push{frame.camera, sun_argument(frame), glm::vec4(0.0f)};
+  const DiscPush disc_push{
+      frame.camera, {float(frame.sun_elevation), float(frame.sun_azimuth), float(sky::kSolarRadius)}, 0.0f, glm::vec4(0.0f)};
   const SunTableStd140 block = disc.empty() ? SunTableStd140{} : table_block(*table_, bands_);
   graph.add_pass(
       disc.empty() ? "sun.sky" : "sun.sky+disc", graph::PassKind::Graphics,

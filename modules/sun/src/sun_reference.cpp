@@ -19,7 +19,7 @@ glsl::vec4 ray_sample(const atmosphere::RefractionTable& table, std::size_t band
 glm::dvec3 sun_image_rgb(const atmosphere::RefractionTable& table, const std::vector<SunBand>& bands,
                          double apparent_altitude, double azimuth, double sun_elevation, double sun_azimuth,
                          double pixel_angle) {
-  const glsl::vec4 sun(sun_elevation, sun_azimuth, sky::kSolarRadius, 0.0);
+  const glsl::SunDisc sun{sun_elevation, sun_azimuth, sky::kSolarRadius};
   glm::dvec3 rgb(0.0);
   for (const SunBand& band : bands)
     rgb += glsl::sun_band_radiance(band_gpu<glsl::SunBandGpu>(band, table), ray_sample(table, band.table_row, apparent_altitude),

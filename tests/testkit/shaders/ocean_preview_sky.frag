@@ -17,14 +17,14 @@ layout(location = 0) out vec4 out_colour;
 void main() {
   vec3 ray = camera_ray(surface.camera, uv);
   float apparent = asin(clamp(ray.z, -1.0, 1.0));
-  if (apparent < surface.horizon.x) {
+  if (apparent < surface.sea_horizon) {
     out_colour = vec4(0.0, 0.0, 0.0, 1.0);
     return;
   }
-  vec3 colour = sample_sky(sky_texture, ray, surface.sun_direction.xyz);
+  vec3 colour = sample_sky(sky_texture, ray, surface.sun_direction);
   float half_width;
   vec3 radiance;
-  if (ocean_sun_image_row(refraction_table, surface_sun(), apparent, surface.sun_direction.w, half_width, radiance)) {
+  if (ocean_sun_image_row(refraction_table, surface_sun(), apparent, surface.sun_true_altitude, half_width, radiance)) {
     float horizontal = length(ray.xy) * length(surface.sun_direction.xy);
     float offset = acos(clamp(dot(ray.xy, surface.sun_direction.xy) / max(horizontal, 1e-12), -1.0, 1.0));
     if (offset <= half_width) colour += radiance;

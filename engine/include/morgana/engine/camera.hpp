@@ -46,6 +46,12 @@ struct MORGANA_API Camera {
   // perspective (orthographic, skewed, non-square pixels, non-finite) or a view matrix with scale or shear.
   static Camera from_matrices(const glm::dmat4& view_from_world, const glm::dmat4& clip_from_view,
                               uint32_t height_px);
+
+ private:
+  struct Pinhole {
+    glm::dvec3 right, up, centre_ray;  // CameraGpu's vectors in double
+  };
+  Pinhole pinhole() const;
 };
 
 // Unit direction of an azimuth (clockwise from north) and elevation, both in rad.

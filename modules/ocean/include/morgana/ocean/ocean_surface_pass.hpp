@@ -7,6 +7,7 @@
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
+#include <optional>
 #include <glm/vec3.hpp>
 #include <vector>
 
@@ -29,7 +30,8 @@ struct SurfaceFrame {
   // The view. Its height (position.z) must be the refraction table's observer height (within 5%,
   // atmosphere::kNearbyEyeHeight): the table's rays start there.
   CameraGpu camera{};
-  glm::dvec3 eye_position{0.0, 0.0, 10.0};  // the camera's position in double (the waves' phase far from the origin)
+  // The camera's position in double (the waves' phase far from the origin); none: camera.position.
+  std::optional<glm::dvec3> eye_position;
   glm::dvec3 sun_direction{0.0, 0.0, 1.0};  // true (unrefracted) direction to the sun's centre, unit
   SunLight sun;                             // sun_light(turbidity, sun elevation)
   glm::dvec3 sky_irradiance{0.0};           // sky_irradiance(cooked sky)

@@ -69,9 +69,6 @@ class MORGANA_API SunPass {
   graph::ImageHandle add(graph::Graph& graph, graph::ImageHandle refraction_table, graph::ImageHandle sky_texture,
                          VkSampler sky_sampler, graph::ImageHandle hdr_target, const SunFrame& frame);
 
-  // The `sun` argument of sun_image_radiance() (shaders/common/sun_image.glsl).
-  static glm::vec4 sun_argument(const SunFrame& frame);
-
   // The sky's Hosek-Wilkie parameters should be cooked for this elevation so the circumsolar glow centres on the
   // disc that is seen: the apparent elevation of the disc centre in the green band (the highest image), else (sun
   // below the sea horizon) the true elevation plus the refraction at the green band's sea horizon.
