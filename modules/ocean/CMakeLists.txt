@@ -10,6 +10,8 @@ morgana_add_module(ocean
     src/surface_grid.cpp
     src/ocean_surface_pass.cpp
     src/surface_uniforms.cpp
+    src/surface_texels.cpp
+    src/surface_query.cpp
   SHADERS
     ${PROJECT_SOURCE_DIR}/shaders/ocean/ocean_spectrum.comp
     ${PROJECT_SOURCE_DIR}/shaders/ocean/ocean_fft_r8.comp

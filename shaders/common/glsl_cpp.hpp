@@ -37,6 +37,7 @@ namespace {
 #include "common/sun_sky_lookup.glsl"
 #include "common/sun_image.glsl"
 #include "common/ocean_brdf.glsl"
+#include "common/ocean_phase.glsl"
 #include "common/ocean_spectrum_update.glsl"
 #include "common/ocean_surface.glsl"
 #include "common/tonemap.glsl"

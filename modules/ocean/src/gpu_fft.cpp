@@ -44,6 +44,15 @@ FftPlan make_fft_plan(std::uint32_t size) {
   return plan;
 }
 
+ModeFrequency mode_frequency(const Spectrum& spectrum, double wavenumber) {
+  // The division is in long double: a double f would be off by f·2^-53, which after 4e9 s at 24 turns/s is 1e-5
+  // turns.
+  const long double turns_per_second = (long double)spectrum.angular_frequency(wavenumber) / (2 * pi_long);
+  const long double fraction_scaled = (turns_per_second - std::floor(turns_per_second)) * 0x1.0p32L;
+  const long double hi = std::floor(fraction_scaled);
+  return {std::uint32_t(hi), std::uint32_t(std::floor((fraction_scaled - hi) * 0x1.0p32)), turns_per_second};
+}
+
 std::vector<OceanMode> make_mode_records(const Spectrum& spectrum, const Cascade& cascade,
                                          const std::vector<std::complex<double>>& h0) {
   const std::uint32_t n = cascade.size;
@@ -54,16 +63,10 @@ std::vector<OceanMode> make_mode_records(const Spectrum& spectrum, const Cascade
       const std::size_t element = std::size_t(row) * n + column;
       const std::complex<double> forward = h0[element];
       const std::complex<double> backward = std::conj(h0[std::size_t((n - row) % n) * n + (n - column) % n]);
-      const double k = cascade.wavenumber(column, row);
-      // f = ω/2π split for ocean_phase.glsl: frac(f) as 64-bit fixed point. The division is in long double: a
-      // double f would be off by f·2^-53, which after 4e9 s at 24 turns/s is 1e-5 turns.
-      const long double turns_per_second = (long double)spectrum.angular_frequency(k) / (2 * pi_long);
-      const long double fraction_scaled = (turns_per_second - std::floor(turns_per_second)) * 0x1.0p32L;
-      const long double hi = std::floor(fraction_scaled);
-      OceanMode& mode = modes[element];
-      mode = {{float(forward.real()), float(forward.imag()), float(backward.real()), float(backward.imag())},
-              std::uint32_t(hi), std::uint32_t(std::floor((fraction_scaled - hi) * 0x1.0p32)),
-              float(turns_per_second), 0.0f};
+      const ModeFrequency f = mode_frequency(spectrum, cascade.wavenumber(column, row));
+      modes[element] = {
+          {float(forward.real()), float(forward.imag()), float(backward.real()), float(backward.imag())},
+          f.turns_fraction_hi, f.turns_fraction_lo, float(f.turns_per_second), 0.0f};
     }
   return modes;
 }

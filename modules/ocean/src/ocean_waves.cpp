@@ -27,6 +27,15 @@ bool same_sea(const OceanWavesSettings& a, const OceanWavesSettings& b) {
 }
 }  // namespace
 
+WaveAmplitudes wave_amplitudes(const OceanWavesSettings& settings) {
+  WaveAmplitudes sea{Spectrum(settings.spectrum), {}, {}};
+  require_range("largest patch (m)", settings.largest_patch_m, 0.1, 1e5);
+  sea.cascades = make_cascades(settings.size, settings.largest_patch_m, settings.cascade_count, settings.patch_ratio);
+  for (const Cascade& cascade : sea.cascades)
+    sea.h0.push_back(initial_amplitudes(sea.spectrum, cascade, settings.seed));
+  return sea;
+}
+
 OceanWaves::OceanWaves(Context& ctx)
     : ctx_(ctx),
       fft_(ctx),
@@ -45,13 +54,8 @@ bool OceanWaves::set(const OceanWavesSettings& settings) {
     settings_ = settings;
     return false;
   }
-  const Spectrum spectrum(settings.spectrum);
-  require_range("largest patch (m)", settings.largest_patch_m, 0.1, 1e5);
-  const std::vector<Cascade> cascades =
-      make_cascades(settings.size, settings.largest_patch_m, settings.cascade_count, settings.patch_ratio);
-  std::vector<std::vector<std::complex<double>>> h0;
-  for (const Cascade& cascade : cascades) h0.push_back(initial_amplitudes(spectrum, cascade, settings.seed));
-  set_amplitudes(spectrum, cascades, h0, settings.choppiness);
+  const WaveAmplitudes sea = wave_amplitudes(settings);
+  set_amplitudes(sea.spectrum, sea.cascades, sea.h0, settings.choppiness);
   settings_ = settings;
   has_settings_ = true;
   return true;

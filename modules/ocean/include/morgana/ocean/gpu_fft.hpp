@@ -58,6 +58,13 @@ struct MORGANA_API FftPlan {
 MORGANA_API FftPlan make_fft_plan(std::uint32_t size);
 
 // --- per-cascade records and per-frame push constants ---
+// A mode's frequency f = ω(k)/2π as ocean_phase.glsl takes it: frac(f) in 64-bit fixed point (hi, lo) and f.
+struct ModeFrequency {
+  std::uint32_t turns_fraction_hi;
+  std::uint32_t turns_fraction_lo;
+  long double turns_per_second;
+};
+MORGANA_API ModeFrequency mode_frequency(const Spectrum& spectrum, double wavenumber);
 // The mode buffer of one cascade (n·n records, FFT order); concatenate the cascades' for one dispatch.
 MORGANA_API std::vector<OceanMode> make_mode_records(const Spectrum& spectrum, const Cascade& cascade,
                                                      const std::vector<std::complex<double>>& h0);

@@ -29,6 +29,15 @@ struct OceanWavesSettings {
   double choppiness = 1;             // λ, [0, 4]; a push constant: changing it uploads nothing
 };
 
+// The sea a settings block describes: its spectrum, cascades and h0 per cascade. Throws InputError for parameters
+// out of range. OceanWaves::set uploads exactly this; SurfaceQuery evaluates it on the CPU.
+struct WaveAmplitudes {
+  Spectrum spectrum;
+  std::vector<Cascade> cascades;
+  std::vector<std::vector<std::complex<double>>> h0;
+};
+MORGANA_API WaveAmplitudes wave_amplitudes(const OceanWavesSettings& settings);
+
 // What add() gives the surface pass. Image `field`: VK_FORMAT_R32G32B32A32_SFLOAT, size x size, a 2D array of
 // 2·cascade_count layers, FFT-grid texel (column, row) = world position (column, row)·patch/size (x along a row):
 //   layer 2c     displacement of cascade c = (λDx, λDy, h, λDxy)   metres
