@@ -16,3 +16,7 @@ set_tests_properties(integration.cli_output_paths.install PROPERTIES LABELS inte
                      FIXTURES_SETUP cli_installed)
 set_tests_properties(integration.cli_output_paths PROPERTIES LABELS integration TIMEOUT 300
                      FIXTURES_REQUIRED cli_installed)
+# `morgana ocean height` against the scene's GPU field (lavapipe).
+add_test(NAME cli.ocean_height
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/ocean_height_test.py --morgana $<TARGET_FILE:morgana_cli>)
+set_tests_properties(cli.ocean_height PROPERTIES LABELS gpu TIMEOUT 120)

@@ -9,6 +9,7 @@
 #include "morgana/ocean/spectrum.hpp"
 #include "morgana/ocean/surface_light.hpp"
 #include "morgana/scene/scene_schema.hpp"
+#include "morgana/scene/scene_waves.hpp"
 #include "morgana/sun/solar_position.hpp"
 #include "morgana/sky/hosek_wilkie.hpp"
 #include "common/glsl_cpp.hpp"
@@ -49,20 +50,6 @@ tonemap::Settings frame_tonemap_settings(const Scene& scene, double sun_true_ele
   return s;
 }
 
-ocean::OceanWavesSettings waves_settings(const Ocean& o) {
-  ocean::OceanWavesSettings w;
-  // JONSWAP beyond the fully developed fetch (g·F/U² = 15776) is the Pierson-Moskowitz sea it grows into.
-  const double developed_fetch_km = 15776.0 * o.wind_speed_mps * o.wind_speed_mps / 9.81 / 1000.0;
-  const bool jonswap = o.spectrum == "jonswap" && o.fetch_km < developed_fetch_km;
-  w.spectrum.kind = jonswap ? ocean::SpectrumKind::jonswap : ocean::SpectrumKind::pierson_moskowitz;
-  w.spectrum.wind_speed_mps = o.wind_speed_mps;
-  w.spectrum.fetch_km = o.fetch_km;
-  w.spectrum.wind_direction_rad = glm::radians(90.0 - o.wind_direction_deg);  // compass -> from +x towards +y
-  w.size = o.fft_size;
-  w.cascade_count = o.cascades;
-  w.seed = o.seed;
-  return w;
-}
 }  // namespace
 
 FrameModules::FrameModules(Context& c)

@@ -51,6 +51,13 @@ void inverse_fft_planes(std::vector<glm::dvec4>& planes, std::uint32_t size, std
   }
 }
 
+TexelSource field_texels(const std::vector<WaveField>& cascades) {
+  return [&cascades](std::uint32_t c, std::uint32_t column, std::uint32_t row) {
+    const std::size_t e = std::size_t(row) * cascades[c].size + column;
+    return FieldSample{cascades[c].displacement[e], cascades[c].slope[e], glm::dvec4(0)};
+  };
+}
+
 WaveField compute_wave_field(const Spectrum& spectrum, const Cascade& cascade,
                              const std::vector<std::complex<double>>& h0, double time_s, double choppiness) {
   std::vector<glm::dvec4> planes = spectrum_planes(spectrum, cascade, h0, time_s, choppiness);

@@ -8,6 +8,7 @@ void morgana::cli::add_bench_commands(CLI::App& root) {
   add_bench_fft_command(*bench);
   add_bench_frame_command(*bench);
   add_bench_ocean_command(*bench);
+  add_bench_ocean_query_command(*bench);
   add_bench_refraction_command(*bench);
   add_bench_sky_command(*bench);
   add_bench_sun_command(*bench);

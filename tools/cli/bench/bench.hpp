@@ -8,6 +8,7 @@ namespace morgana::cli {
 void add_bench_fft_command(CLI::App& bench);
 void add_bench_frame_command(CLI::App& bench);
 void add_bench_ocean_command(CLI::App& bench);
+void add_bench_ocean_query_command(CLI::App& bench);
 void add_bench_refraction_command(CLI::App& bench);
 void add_bench_sky_command(CLI::App& bench);
 void add_bench_sun_command(CLI::App& bench);

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "ocean/ocean.hpp"
 #include "morgana/engine/context.hpp"
 #include "morgana/engine/error.hpp"
 #include "morgana/testkit/gpu_wave_field.hpp"
@@ -107,4 +108,5 @@ void morgana::cli::add_ocean_commands(CLI::App& root) {
   stats->add_option("--patch", options->patch_m, "patch size, m [0.1, 1e5] (default: 30 peak wavelengths)");
   stats->add_option("--seed", options->seed, "random seed of the initial amplitudes")->capture_default_str();
   stats->callback([options] { run_stats(*options); });
+  add_ocean_height_command(*ocean);
 }

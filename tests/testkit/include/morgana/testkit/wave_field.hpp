@@ -9,6 +9,7 @@
 #include <glm/vec4.hpp>
 
 #include "morgana/ocean/cascade.hpp"
+#include "morgana/ocean/surface_query.hpp"
 
 namespace morgana::ocean {
 
@@ -32,6 +33,10 @@ std::vector<glm::dvec4> spectrum_planes(const Spectrum& spectrum, const Cascade&
 // In-place inverse 2D FFT (y = Σ x e^{+2πi...}, unnormalised) of `plane_count` packed planes of n x n vec4
 // (two complex values each), by FFTW in double.
 void inverse_fft_planes(std::vector<glm::dvec4>& planes, std::uint32_t size, std::uint32_t plane_count);
+
+// The texels of one field per cascade (the reference's or the GPU's read back) for ocean::sample_field and
+// surface_above; rate 0 (neither holds a time derivative). The source refers to `cascades`.
+TexelSource field_texels(const std::vector<WaveField>& cascades);
 
 WaveField compute_wave_field(const Spectrum& spectrum, const Cascade& cascade,
                              const std::vector<std::complex<double>>& h0, double time_s, double choppiness = 1);
