@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers vulkan-tools glslang-tools
   libglm-dev libglfw3-dev libopenimageio-dev openimageio-tools libgtest-dev
-  libcli11-dev nlohmann-json3-dev libfftw3-dev
+  libcli11-dev nlohmann-json3-dev libfftw3-dev libkissfft-dev
   xvfb xauth python3 python3-matplotlib
   clang libclang-rt-14-dev
 )

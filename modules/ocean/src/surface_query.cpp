@@ -32,13 +32,14 @@ void require_finite_points(std::span<const glm::dvec2> points) {
                          std::to_string(points[i][axis]) + " must be finite");
 }
 
-// Cost model of the two texel methods, in multiply-adds, with what each costs per unit measured by
-// `morgana bench ocean-query` (lavapipe machine, 2 cores): the direct sum touches every mode at 4 texels per cascade
-// per point and per step of the inversion that leaves its texel cell; the FFT every element of 6 planes per
-// cascade, n log2 n on each axis.
-constexpr double kDirectTexelsPerPoint = 3 * 4;   // ~3 texel cells per cascade over the inversion, 4 texels each
-constexpr double kDirectNsPerModeTexel = 2.0;     // 3 packed vec4 rotations
-constexpr double kFftNsPerButterflyPoint = 1.6;   // kissfft<double>, per element and log2 n, one axis
+// Cost model of the two texel methods: the direct sum touches every mode of a cascade at 4 texels per cell the
+// inversion visits (~3 cells), the FFT every element of 6 planes per cascade, n log2 n on each axis. The unit costs
+// are wall times of `morgana bench ocean-query` (default scene: 19 220 modes, 2 cascades of 128²) on the shared
+// 2-core machine: 21.8 ms for one point by direct summation, 70 ms for the grids by FFT; only their ratio matters.
+// The FFT wins from ~3 points per batch on.
+constexpr double kDirectTexelsPerPoint = 3 * 4;
+constexpr double kDirectNsPerModeTexel = 90;    // 3 packed vec4 rotations
+constexpr double kFftNsPerButterflyPoint = 25;  // kissfft<double>, per element and log2 n, one axis
 }  // namespace
 
 FieldSample sample_field(const TexelSource& texels, std::span<const double> patch_m, std::uint32_t size,

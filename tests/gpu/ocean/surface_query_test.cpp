@@ -8,6 +8,8 @@
 #include <random>
 #include <vector>
 
+#include <glm/glm.hpp>
+
 #include "gpu_test.hpp"
 #include "morgana/ocean/surface_query.hpp"
 #include "morgana/testkit/gpu_wave_field.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 // The sea's surface at any (x, y, t) on the CPU, equal to the GPU field the surface pass samples (buoyancy,
-// floating objects; docs/design.md §9.4): the same h0, phase (ocean_phase.glsl) and packed spectra
+// floating objects; docs/design.md §9.6): the same h0, phase (ocean_phase.glsl) and packed spectra
 // (ocean_spectrum_update.glsl) as OceanWaves, the texels of the inverse FFT in double, and the sampler's bilinear
 // REPEAT reconstruction at uv = x / patch_m[c], summed over the cascades with weight 1 (the unfiltered field: the
 // vertex shader's cascade_weight fades cascades by the screen's grid cell, which a world query has not).
