@@ -33,13 +33,14 @@ void require_finite_points(std::span<const glm::dvec2> points) {
 }
 
 // Cost model of the two texel methods: the direct sum touches every mode of a cascade at 4 texels per cell the
-// inversion visits (~3 cells), the FFT every element of 6 planes per cascade, n log2 n on each axis. The unit costs
-// are wall times of `morgana bench ocean-query` (default scene: 19 220 modes, 2 cascades of 128²) on the shared
-// 2-core machine: 21.8 ms for one point by direct summation, 70 ms for the grids by FFT; only their ratio matters.
-// The FFT wins from ~3 points per batch on.
+// inversion visits (~3 cells), the FFT every element of 6 planes per cascade, n log2 n on each axis; both first
+// pay the spectra at t. The unit costs are wall times of `morgana bench ocean-query` (default scene: 19 220 modes,
+// 2 cascades of 128²) on the shared 2-core machine: direct 3.9 ms per point beyond the spectra, FFT 53 ms for the
+// grids; only their ratio matters. The FFT wins from ~8 points per batch on (measured: direct at 3 points 11 ms per
+// point against 23 ms, FFT at 10 points 4.4 ms against 5.2 ms).
 constexpr double kDirectTexelsPerPoint = 3 * 4;
-constexpr double kDirectNsPerModeTexel = 90;    // 3 packed vec4 rotations
-constexpr double kFftNsPerButterflyPoint = 25;  // kissfft<double>, per element and log2 n, one axis
+constexpr double kDirectNsPerModeTexel = 30;    // 6 complex multiply-adds and a root lookup
+constexpr double kFftNsPerButterflyPoint = 19;  // kissfft<double>, per element and log2 n, one axis
 }  // namespace
 
 FieldSample sample_field(const TexelSource& texels, std::span<const double> patch_m, std::uint32_t size,

@@ -38,18 +38,30 @@ std::vector<std::vector<FieldSample>> mode_spectra(const CascadeModes& modes, do
 }
 
 namespace {
-// a + b·e for the two complex values packed in a vec4 (x + iy, z + iw).
-void add_rotated(glm::dvec4& a, const glm::dvec4& b, std::complex<double> e) {
-  a.x += b.x * e.real() - b.y * e.imag();
-  a.y += b.x * e.imag() + b.y * e.real();
-  a.z += b.z * e.real() - b.w * e.imag();
-  a.w += b.z * e.imag() + b.w * e.real();
-}
-
 std::vector<std::complex<double>> unit_roots(std::uint32_t n) {
   std::vector<std::complex<double>> roots(n);
   for (std::uint32_t q = 0; q < n; ++q) roots[q] = std::polar(1.0, 2 * pi * double(q) / double(n));
   return roots;
+}
+
+// A mode's spectra as 6 complex values: (displacement, slope, rate) × (xy, zw) halves.
+constexpr int kComplexPerMode = 6;
+std::vector<std::complex<double>> flatten(const std::vector<FieldSample>& spectra) {
+  std::vector<std::complex<double>> flat;
+  flat.reserve(spectra.size() * kComplexPerMode);
+  for (const FieldSample& s : spectra)
+    for (const glm::dvec4* v : {&s.displacement, &s.slope, &s.rate}) {
+      flat.emplace_back(v->x, v->y);
+      flat.emplace_back(v->z, v->w);
+    }
+  return flat;
+}
+
+FieldSample unflatten(const std::complex<double>* c) {
+  const auto field = [&](int f) {
+    return glm::dvec4(c[2 * f].real(), c[2 * f].imag(), c[2 * f + 1].real(), c[2 * f + 1].imag());
+  };
+  return {field(0), field(1), field(2)};
 }
 }  // namespace
 
@@ -57,34 +69,42 @@ TexelSource direct_sum_texels(const CascadeModes& modes, std::vector<std::vector
                               std::uint32_t size) {
   struct State {
     const CascadeModes* modes;
-    std::vector<std::vector<FieldSample>> spectra;
-    std::vector<std::complex<double>> roots;  // e^{2πi q/n}
-    std::unordered_map<std::uint64_t, FieldSample> texels;  // the inversion revisits texels: each is summed once
+    std::vector<std::vector<std::complex<double>>> spectra;  // per cascade, kComplexPerMode per mode
+    std::vector<std::complex<double>> roots;                 // e^{2πi q/n}
+    std::unordered_map<std::uint64_t, FieldSample> texels;   // the inversion revisits texels: each is summed once
   };
-  auto state = std::make_shared<State>(State{&modes, std::move(spectra), unit_roots(size), {}});
+  auto state = std::make_shared<State>(State{&modes, {}, unit_roots(size), {}});
+  for (const std::vector<FieldSample>& cascade : spectra) state->spectra.push_back(flatten(cascade));
   return [state, mask = size - 1](std::uint32_t cascade, std::uint32_t column, std::uint32_t row) {
-    const std::uint64_t key = (std::uint64_t(cascade) << 40) | (std::uint64_t(row) << 20) | column;
-    auto [slot, fresh] = state->texels.try_emplace(key);
-    if (!fresh) return slot->second;
-    const std::vector<SurfaceQuery::Mode>& modes = (*state->modes)[cascade];
-    const std::vector<FieldSample>& spectra = state->spectra[cascade];
-    FieldSample& texel = slot->second;
-    for (std::size_t m = 0; m < modes.size(); ++m) {
-      // e^{+2πi (column_k·column + row_k·row)/n}: FFT index ≡ signed index mod n.
-      const std::complex<double> e = state->roots[(modes[m].column * column + modes[m].row * row) & mask];
-      add_rotated(texel.displacement, spectra[m].displacement, e);
-      add_rotated(texel.slope, spectra[m].slope, e);
-      add_rotated(texel.rate, spectra[m].rate, e);
+    const auto key = [cascade](std::uint32_t x, std::uint32_t y) {
+      return (std::uint64_t(cascade) << 40) | (std::uint64_t(y) << 20) | x;
+    };
+    if (auto found = state->texels.find(key(column, row)); found != state->texels.end()) return found->second;
+    // sample_field asks the cell's first corner first: sum the 2×2 block from there in one pass over the modes.
+    const std::uint32_t columns[2] = {column, (column + 1) & mask}, rows[2] = {row, (row + 1) & mask};
+    const std::vector<SurfaceQuery::Mode>& cascade_modes = (*state->modes)[cascade];
+    const std::complex<double>* spectrum = state->spectra[cascade].data();
+    std::complex<double> sums[4][kComplexPerMode] = {};
+    for (std::size_t m = 0; m < cascade_modes.size(); ++m, spectrum += kComplexPerMode) {
+      const std::uint32_t kx = cascade_modes[m].column, ky = cascade_modes[m].row;
+      for (int corner = 0; corner < 4; ++corner) {
+        // e^{+2πi (kx·column + ky·row)/n}: an FFT index is its signed index mod n.
+        const std::complex<double> e = state->roots[(kx * columns[corner & 1] + ky * rows[corner >> 1]) & mask];
+        for (int j = 0; j < kComplexPerMode; ++j)  // written out: no NaN-recovery call of operator*
+          sums[corner][j] += std::complex<double>(spectrum[j].real() * e.real() - spectrum[j].imag() * e.imag(),
+                                                  spectrum[j].real() * e.imag() + spectrum[j].imag() * e.real());
+      }
     }
-    return texel;
+    for (int corner = 0; corner < 4; ++corner)
+      state->texels.try_emplace(key(columns[corner & 1], rows[corner >> 1]), unflatten(sums[corner]));
+    return state->texels.at(key(column, row));
   };
 }
 
 TexelSource fft_texels(const CascadeModes& modes, const std::vector<std::vector<FieldSample>>& spectra,
                        std::uint32_t size) {
-  // Six complex planes per cascade: (displacement, slope, rate) × (xy, zw) halves.
   using Plane = std::vector<std::complex<double>>;
-  using Planes = std::array<Plane, 6>;
+  using Planes = std::array<Plane, kComplexPerMode>;
   const std::size_t elements = std::size_t(size) * size;
   auto grids = std::make_shared<std::vector<Planes>>(modes.size());
   const kissfft<double> inverse(size, true);  // y = Σ x e^{+2πi jq/n}, unnormalised
@@ -92,16 +112,12 @@ TexelSource fft_texels(const CascadeModes& modes, const std::vector<std::vector<
   for (std::size_t c = 0; c < modes.size(); ++c) {
     Planes& planes = (*grids)[c];
     for (Plane& plane : planes) plane.assign(elements, 0.0);
+    const std::vector<std::complex<double>> flat = flatten(spectra[c]);
     std::vector<bool> row_used(size, false);
     for (std::size_t m = 0; m < modes[c].size(); ++m) {
       const std::size_t e = std::size_t(modes[c][m].row) * size + modes[c][m].column;
       row_used[modes[c][m].row] = true;
-      const FieldSample& s = spectra[c][m];
-      const glm::dvec4* fields[3] = {&s.displacement, &s.slope, &s.rate};
-      for (int f = 0; f < 3; ++f) {
-        planes[2 * f][e] = {fields[f]->x, fields[f]->y};
-        planes[2 * f + 1][e] = {fields[f]->z, fields[f]->w};
-      }
+      for (int j = 0; j < kComplexPerMode; ++j) planes[j][e] = flat[m * kComplexPerMode + j];
     }
     for (Plane& plane : planes) {
       // Rows first (a cascade's band leaves whole rows empty), then columns.
@@ -119,10 +135,9 @@ TexelSource fft_texels(const CascadeModes& modes, const std::vector<std::vector<
   return [grids, size](std::uint32_t cascade, std::uint32_t column, std::uint32_t row) {
     const Planes& p = (*grids)[cascade];
     const std::size_t e = std::size_t(row) * size + column;
-    const auto texel = [&](int f) {
-      return glm::dvec4(p[2 * f][e].real(), p[2 * f][e].imag(), p[2 * f + 1][e].real(), p[2 * f + 1][e].imag());
-    };
-    return FieldSample{texel(0), texel(1), texel(2)};
+    std::complex<double> texel[kComplexPerMode];
+    for (int j = 0; j < kComplexPerMode; ++j) texel[j] = p[j][e];
+    return unflatten(texel);
   };
 }
 
