@@ -22,6 +22,8 @@ morgana_add_module(sky
     src/sky_texture_pass.cpp
     src/sky_texture_cache.cpp
     src/sky_sample_error.cpp
+    src/sky_sh9.cpp
+    src/aerial_perspective.cpp
     ${sky_data_source}
   SHADERS
     ${PROJECT_SOURCE_DIR}/shaders/sky/sky_texture.comp)

@@ -40,6 +40,7 @@ namespace {
 #include "common/ocean_spectrum_update.glsl"
 #include "common/ocean_surface.glsl"
 #include "common/tonemap.glsl"
+#include "common/aerial_perspective.glsl"
 }  // namespace
 }  // namespace morgana::glsl
 
