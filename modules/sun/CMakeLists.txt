@@ -4,6 +4,7 @@ morgana_add_module(sun
     src/sun_bands.cpp
     src/sun_extent.cpp
     src/sun_reference.cpp
+    src/sun_directional_light.cpp
     src/sky_dome.cpp
     src/view_extent.cpp
     src/sun_pass.cpp

@@ -5,6 +5,7 @@
 
 #include "morgana/engine/error.hpp"
 #include "morgana/sky/colour.hpp"
+#include "morgana/sky/sky_sh9.hpp"
 #include "morgana/sky/solar.hpp"
 
 namespace morgana::ocean {
@@ -44,16 +45,6 @@ SunLight sun_light(double turbidity, double sun_true_elevation) {
   return light;
 }
 
-glm::dvec3 sky_irradiance(const sky::CookedSky& sky) {
-  constexpr int zenith_steps = 48, azimuth_steps = 96;
-  const double d_theta = 0.5 * kPi / zenith_steps, d_phi = 2 * kPi / azimuth_steps;
-  glm::dvec3 e(0.0);
-  for (int i = 0; i < zenith_steps; ++i) {
-    const double theta = (i + 0.5) * d_theta;
-    const double weight = std::cos(theta) * std::sin(theta) * d_theta * d_phi;
-    for (int j = 0; j < azimuth_steps; ++j) e += weight * sky::sky_rgb(sky, theta, (j + 0.5) * d_phi - kPi);
-  }
-  return e;
-}
+glm::dvec3 sky_irradiance(const sky::CookedSky& sky) { return sky::sky_sh9(sky, 0.0).up_irradiance; }
 
 }  // namespace morgana::ocean

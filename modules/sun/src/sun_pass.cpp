@@ -18,6 +18,7 @@
 #include "morgana/spirv/sun_sky_dome_frag.h"
 #include "morgana/spirv/sun_sky_dome_vert.h"
 #include "morgana/sun/sky_dome.hpp"
+#include "morgana/sun/sun_directional_light.hpp"
 
 namespace morgana::sun {
 namespace {
@@ -101,11 +102,7 @@ glm::vec4 SunPass::sun_argument(const SunFrame& frame) {
 
 double SunPass::sky_sun_elevation(double true_elevation) const {
   if (!table_) throw Error("SunPass: set_table() first");
-  const std::size_t green = green_band(table_->bands_nm);
-  const auto images = table_->apparent_intervals_imaging(green, true_elevation, true_elevation);
-  if (!images.empty()) return images.back()[1];
-  const double horizon = table_->sea_horizon[green];
-  return true_elevation + (horizon - table_->lookup(green, horizon + 1e-7).true_altitude);
+  return apparent_disc_centre_elevation(*table_, true_elevation);
 }
 
 graph::ImageHandle SunPass::add(graph::Graph& graph, graph::ImageHandle refraction_table,

@@ -1,8 +1,11 @@
 #include "morgana/sun/sun_reference.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <glm/common.hpp>
 
 #include "gpu_layout.hpp"
+#include "morgana/engine/error.hpp"
 #include "morgana/sky/solar.hpp"
 #include "common/glsl_cpp.hpp"
 
@@ -14,17 +17,53 @@ glsl::vec4 ray_sample(const atmosphere::RefractionTable& table, std::size_t band
   return {s.true_altitude, static_cast<double>(static_cast<int>(s.status)), s.air_mass, s.minimum_height_m};
 }
 
+// The shader's per-pixel sum over bands from the bands' table samples at the pixel's altitude; the gamut clip.
+glm::dvec3 pixel_rgb(const std::vector<glsl::SunBandGpu>& bands, const std::vector<glsl::vec4>& rays, double azimuth,
+                     const glsl::vec4& sun, double pixel_angle) {
+  glm::dvec3 rgb(0.0);
+  for (std::size_t b = 0; b < bands.size(); ++b) rgb += glsl::sun_band_radiance(bands[b], rays[b], azimuth, sun, pixel_angle);
+  return glm::max(rgb, glm::dvec3(0.0));
+}
+
+std::vector<glsl::SunBandGpu> gpu_bands(const atmosphere::RefractionTable& table, const std::vector<SunBand>& bands) {
+  std::vector<glsl::SunBandGpu> out;
+  for (const SunBand& band : bands) out.push_back(band_gpu<glsl::SunBandGpu>(band, table));
+  return out;
+}
+
+std::vector<glsl::vec4> ray_samples(const atmosphere::RefractionTable& table, const std::vector<SunBand>& bands,
+                                    double apparent_altitude) {
+  std::vector<glsl::vec4> rays;
+  for (const SunBand& band : bands) rays.push_back(ray_sample(table, band.table_row, apparent_altitude));
+  return rays;
+}
+
 }  // namespace
 
 glm::dvec3 sun_image_rgb(const atmosphere::RefractionTable& table, const std::vector<SunBand>& bands,
                          double apparent_altitude, double azimuth, double sun_elevation, double sun_azimuth,
                          double pixel_angle) {
+  return pixel_rgb(gpu_bands(table, bands), ray_samples(table, bands, apparent_altitude), azimuth,
+                   glsl::vec4(sun_elevation, sun_azimuth, sky::kSolarRadius, 0.0), pixel_angle);
+}
+
+glm::dvec3 sun_image_irradiance(const atmosphere::RefractionTable& table, const std::vector<SunBand>& bands,
+                                const ApparentBox& box, double sun_elevation, double sun_azimuth, int cells) {
+  require_range("sun image irradiance cells", cells, 1, 4096);
+  glm::dvec3 e(0.0);
+  if (box.empty) return e;
+  const std::vector<glsl::SunBandGpu> gpu = gpu_bands(table, bands);
   const glsl::vec4 sun(sun_elevation, sun_azimuth, sky::kSolarRadius, 0.0);
-  glm::dvec3 rgb(0.0);
-  for (const SunBand& band : bands)
-    rgb += glsl::sun_band_radiance(band_gpu<glsl::SunBandGpu>(band, table), ray_sample(table, band.table_row, apparent_altitude),
-                                   azimuth, sun, pixel_angle);
-  return glm::max(rgb, glm::dvec3(0.0));  // the shader's gamut clip
+  const double d_altitude = (box.altitude_hi - box.altitude_lo) / cells, d_azimuth = 2.0 * box.azimuth_half_width / cells;
+  for (int i = 0; i < cells; ++i) {
+    const double altitude = box.altitude_lo + (i + 0.5) * d_altitude;
+    const std::vector<glsl::vec4> rays = ray_samples(table, bands, altitude);  // one row: the lookups once
+    const double cell_angle = std::max(d_altitude, d_azimuth * std::cos(altitude));
+    for (int j = 0; j < cells; ++j)
+      e += pixel_rgb(gpu, rays, box.azimuth - box.azimuth_half_width + (j + 0.5) * d_azimuth, sun, cell_angle) *
+           (std::cos(altitude) * d_altitude * d_azimuth);
+  }
+  return e;
 }
 
 bool band_sees_disc(const atmosphere::RefractionTable& table, std::size_t band, double apparent_altitude,

@@ -24,8 +24,9 @@ struct SunLight {
 // negative: out of gamut).
 MORGANA_API SunLight sun_light(double turbidity, double sun_true_elevation);
 
-// Irradiance of the sky dome on a horizontal surface, E = integral of L cos(theta) over the upper hemisphere
-// (midpoint quadrature, 48 x 96), in the sky model's units x sr. L_sea = sea colour x E / pi (eq. 3.18).
+// Irradiance of the sky dome on a horizontal surface, E = integral of L cos(theta) over the upper hemisphere, in
+// the sky model's units x sr: sky::sky_sh9's quadrature (Gauss-Legendre 12 x 24 mirrored, 288 evaluations; within
+// 0.03% of a 360 x 720 midpoint rule). L_sea = sea colour x E / pi (eq. 3.18).
 MORGANA_API glm::dvec3 sky_irradiance(const sky::CookedSky& sky);
 
 }  // namespace morgana::ocean

@@ -8,6 +8,7 @@
 #include "morgana/atmosphere/refraction_table.hpp"
 #include "morgana/engine/export.hpp"
 #include "morgana/sun/sun_bands.hpp"
+#include "morgana/sun/sun_extent.hpp"
 
 namespace morgana::sun {
 
@@ -16,6 +17,14 @@ namespace morgana::sun {
 MORGANA_API glm::dvec3 sun_image_rgb(const atmosphere::RefractionTable& table, const std::vector<SunBand>& bands,
                                      double apparent_altitude, double azimuth, double sun_elevation, double sun_azimuth,
                                      double pixel_angle);
+
+// The integral of sun_image_rgb over the apparent box (its solid angle, cos(altitude) d altitude d azimuth):
+// the irradiance of the images on a surface facing them. Midpoint rule, cells x cells, each pixel's edge
+// anti-aliased over its cell (which keeps the disc's area to first order); the table looked up once per row.
+// cells in [1, 4096], else InputError.
+MORGANA_API glm::dvec3 sun_image_irradiance(const atmosphere::RefractionTable& table, const std::vector<SunBand>& bands,
+                                            const ApparentBox& box, double sun_elevation, double sun_azimuth,
+                                            int cells);
 
 // Whether band `band` sees the inside of the disc (gamma < radius) at that apparent direction.
 MORGANA_API bool band_sees_disc(const atmosphere::RefractionTable& table, std::size_t band, double apparent_altitude,
