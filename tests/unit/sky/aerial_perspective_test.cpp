@@ -50,11 +50,11 @@ TEST(AerialPerspective, EndlessAirIsTheSky) {
 }
 
 // Rayleigh at sea level against the values of [Bruneton & Neyret 2008] (5.8, 13.5, 33.1) x 1e-6 / m at
-// (680, 550, 440) nm: within 3% (their n and N differ slightly); aerosol from turbidity 1 is none.
+// (680, 550, 440) nm: within 1%; aerosol from turbidity 1 is none.
 TEST(AerialPerspective, CoefficientsAgreeWithPublishedRayleigh) {
   const double published[3][2] = {{680, 5.8e-6}, {550, 13.5e-6}, {440, 33.1e-6}};
   for (const auto& [nm, beta] : published)
-    EXPECT_NEAR(glsl::haze_rayleigh_coefficient(nm), beta, 0.03 * beta) << nm;
+    EXPECT_NEAR(glsl::haze_rayleigh_coefficient(nm), beta, 0.01 * beta) << nm;
   EXPECT_EQ(glsl::haze_aerosol_coefficient(550.0, 1.0), 0.0);
   // Turbidity's definition: (tau_R + tau_M) / tau_R at 550 nm, vertical columns beta H.
   const double tau_r = glsl::haze_rayleigh_coefficient(550.0) * glsl::HAZE_RAYLEIGH_SCALE_HEIGHT_M;

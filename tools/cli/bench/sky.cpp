@@ -1,5 +1,5 @@
 // `morgana bench sky`: GPU time of the sky texture pass (median over frames, GpuTimer) and CPU time of the cook
-// step that feeds it every frame.
+// step that feeds it every frame, and of the ocean's sky irradiance (`irradiance_us`).
 #include <chrono>
 #include <iostream>
 #include <memory>
@@ -8,6 +8,7 @@
 #include "bench/bench.hpp"
 #include "common/median.hpp"
 #include "morgana/engine/error.hpp"
+#include "morgana/ocean/surface_light.hpp"
 #include "morgana/testkit/sky_texture_reader.hpp"
 
 namespace {
@@ -33,6 +34,21 @@ double median_cook_ms(uint32_t calls) {
   return morgana::cli::median(times);
 }
 
+// Median wall time of the ocean's per-frame sky irradiance in us, over the same sunset (the sun moves every frame:
+// nothing to cache).
+double median_irradiance_us(uint32_t calls) {
+  std::vector<double> times;
+  double sink = 0;
+  for (uint32_t i = 0; i < calls; ++i) {
+    const auto sky = morgana::sky::cook(3.0, 0.1, (10.0 - 18.0 * i / calls) * kPi / 180.0);
+    const auto start = std::chrono::steady_clock::now();
+    sink += morgana::ocean::sky_irradiance(sky).g;
+    times.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
+  }
+  if (!(sink > 0)) throw morgana::Error("bench sky: no sky irradiance");
+  return morgana::cli::median(times);
+}
+
 void run(const Options& o) {
   morgana::require_range("--width", o.width, 2, 4096);
   morgana::require_range("--height", o.height, 2, 4096);
@@ -48,6 +64,7 @@ void run(const Options& o) {
   out["height"] = o.height;
   out["median_ms"] = reader.median_pass_ms(sky, o.width, o.height, o.frames);
   out["cook_ms"] = median_cook_ms(1000);
+  out["irradiance_us"] = median_irradiance_us(200);
   std::cout << out.dump(2) << "\n";
 }
 
@@ -56,7 +73,7 @@ void run(const Options& o) {
 void morgana::cli::add_bench_sky_command(CLI::App& bench) {
   auto o = std::make_shared<Options>();
   CLI::App* cmd = bench.add_subcommand(
-      "sky", "Median GPU time of the sky texture pass (turbidity 3, albedo 0.1, sun at 10 deg) and of the CPU cook step");
+      "sky", "Median GPU time of the sky texture pass (turbidity 3, albedo 0.1, sun at 10 deg), of the CPU cook step and of the ocean's sky irradiance");
   cmd->add_option("--width", o->width, "Sky texture width, 2..4096")->capture_default_str();
   cmd->add_option("--height", o->height, "Sky texture height, 2..4096")->capture_default_str();
   cmd->add_option("--frames", o->frames, "Timed frames")->capture_default_str();

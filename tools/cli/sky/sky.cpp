@@ -7,4 +7,5 @@ void morgana::cli::add_sky_commands(CLI::App& root) {
   sky->require_subcommand(1);
   add_sky_eval_command(*sky);
   add_sky_image_command(*sky);
+  add_sky_lighting_command(*sky);
 }
