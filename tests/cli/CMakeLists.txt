@@ -16,3 +16,7 @@ set_tests_properties(integration.cli_output_paths.install PROPERTIES LABELS inte
                      FIXTURES_SETUP cli_installed)
 set_tests_properties(integration.cli_output_paths PROPERTIES LABELS integration TIMEOUT 300
                      FIXTURES_REQUIRED cli_installed)
+# `morgana sky lighting`: its JSON keys (docs/integration.md §10) and its errors.
+add_test(NAME integration.cli_sky_lighting
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sky_lighting_test.py $<TARGET_FILE:morgana_cli>)
+set_tests_properties(integration.cli_sky_lighting PROPERTIES LABELS integration TIMEOUT 300)

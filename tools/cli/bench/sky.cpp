@@ -1,5 +1,6 @@
 // `morgana bench sky`: GPU time of the sky texture pass (median over frames, GpuTimer) and CPU time of the cook
-// step that feeds it every frame, and of the ocean's sky irradiance (`irradiance_us`).
+// step that feeds it every frame, of the ocean's sky irradiance (`irradiance_us`) and of the frame's lighting for
+// host objects (`frame_lighting_us`).
 #include <chrono>
 #include <iostream>
 #include <memory>
@@ -8,7 +9,9 @@
 #include "bench/bench.hpp"
 #include "common/median.hpp"
 #include "morgana/engine/error.hpp"
+#include "morgana/atmosphere/profiles.hpp"
 #include "morgana/ocean/surface_light.hpp"
+#include "morgana/scene/frame_lighting.hpp"
 #include "morgana/testkit/sky_texture_reader.hpp"
 
 namespace {
@@ -49,6 +52,29 @@ double median_irradiance_us(uint32_t calls) {
   return morgana::cli::median(times);
 }
 
+// Median wall time of the frame's lighting for host objects (scene::frame_lighting) in us: the default scene's
+// sunset, the sun moving every frame, with the scene's refraction table built once beforehand.
+double median_frame_lighting_us(uint32_t calls) {
+  morgana::scene::Scene scene = morgana::scene::load_scene("default");
+  const morgana::scene::FrameLighting first = morgana::scene::frame_lighting(scene);  // builds the table: not timed
+  const auto prepared_table = [&] {
+    morgana::atmosphere::TableSettings settings;
+    settings.observer_height_m = scene.camera.height_m;
+    return morgana::atmosphere::build_refraction_table(morgana::atmosphere::load_profile(scene.atmosphere.profile),
+                                                       settings);
+  }();
+  std::vector<double> times;
+  double sink = first.sky.up_irradiance.g;
+  for (uint32_t i = 0; i < calls; ++i) {
+    scene.sun.elevation_deg = 5.0 - 6.0 * i / calls;
+    const auto start = std::chrono::steady_clock::now();
+    sink += morgana::scene::frame_lighting(scene, prepared_table).sky.up_irradiance.g;
+    times.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
+  }
+  if (!(sink > 0)) throw morgana::Error("bench sky: no frame lighting");
+  return morgana::cli::median(times);
+}
+
 void run(const Options& o) {
   morgana::require_range("--width", o.width, 2, 4096);
   morgana::require_range("--height", o.height, 2, 4096);
@@ -65,6 +91,7 @@ void run(const Options& o) {
   out["median_ms"] = reader.median_pass_ms(sky, o.width, o.height, o.frames);
   out["cook_ms"] = median_cook_ms(1000);
   out["irradiance_us"] = median_irradiance_us(200);
+  out["frame_lighting_us"] = median_frame_lighting_us(50);
   std::cout << out.dump(2) << "\n";
 }
 
