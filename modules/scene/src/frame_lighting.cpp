@@ -6,12 +6,14 @@
 
 namespace morgana::scene {
 
-FrameLighting frame_lighting(const Scene& scene, const atmosphere::RefractionTable& table) {
+FrameLighting frame_lighting(const Scene& scene, const atmosphere::RefractionTable& table,
+                             const sun::ApparentBox* sun_box) {
   validate(scene);
   const SunPosition sun = sun_position(scene);
+  const std::vector<sun::SunBand> bands = sun::sun_bands(table.bands_nm, scene.sky.turbidity);
   FrameLighting out;
-  out.sun = sun::sun_directional_light(table, sun::sun_bands(table.bands_nm, scene.sky.turbidity), sun.elevation,
-                                       sun.azimuth);
+  out.sun = sun_box ? sun::sun_directional_light(table, bands, sun.elevation, sun.azimuth, *sun_box)
+                    : sun::sun_directional_light(table, bands, sun.elevation, sun.azimuth);
   // The sky the frame cooks: centred on the disc that is seen (build_frame, SunPass::sky_sun_elevation).
   out.haze.sky = sky::cook(scene.sky.turbidity, scene.sky.albedo, out.sun.apparent_elevation);
   out.haze.sun_azimuth = sun.azimuth;

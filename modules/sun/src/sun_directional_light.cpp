@@ -21,13 +21,21 @@ double apparent_disc_centre_elevation(const atmosphere::RefractionTable& table, 
 SunDirectionalLight sun_directional_light(const atmosphere::RefractionTable& table, const std::vector<SunBand>& bands,
                                           double true_elevation, double azimuth, int irradiance_cells) {
   require_range("sun true elevation (rad)", true_elevation, -M_PI / 2, M_PI / 2);
+  return sun_directional_light(table, bands, true_elevation, azimuth,
+                               apparent_box(table, bands, true_elevation, azimuth, sky::kSolarRadius, 0.0),
+                               irradiance_cells);
+}
+
+SunDirectionalLight sun_directional_light(const atmosphere::RefractionTable& table, const std::vector<SunBand>& bands,
+                                          double true_elevation, double azimuth, const ApparentBox& box,
+                                          int irradiance_cells) {
+  require_range("sun true elevation (rad)", true_elevation, -M_PI / 2, M_PI / 2);
   require_range("sun azimuth (rad)", azimuth, -4.0 * M_PI, 4.0 * M_PI);
   require_range("irradiance_cells", irradiance_cells, 1, 1024);
   SunDirectionalLight light;
   light.apparent_elevation = apparent_disc_centre_elevation(table, true_elevation);
   light.direction = direction_from_angles(azimuth, light.apparent_elevation);
   light.solid_angle = 2.0 * M_PI * (1.0 - std::cos(sky::kSolarRadius));
-  const ApparentBox box = apparent_box(table, bands, true_elevation, azimuth, sky::kSolarRadius, 0.0);
   light.visible = !box.empty;
   if (!light.visible) return light;
   // The sun pass's pixel at the disc centre (an edge far narrower than the disc: no anti-aliasing there).

@@ -30,8 +30,10 @@ struct FrameLighting {
 };
 
 // The scene's lighting at its time (scene.time_s), with the refraction table for its eye height (the one the
-// renderer uses for the frame). Throws InputError for an invalid scene.
-MORGANA_API FrameLighting frame_lighting(const Scene& scene, const atmosphere::RefractionTable& table);
+// renderer uses for the frame). sun_box: the frame's SunPass::apparent_extent, when the caller has it (it saves
+// scanning the table again, most of the cost); null: computed here. Throws InputError for an invalid scene.
+MORGANA_API FrameLighting frame_lighting(const Scene& scene, const atmosphere::RefractionTable& table,
+                                         const sun::ApparentBox* sun_box = nullptr);
 // The same with the table built here for the camera's height (blocking: a tool's, not a frame's, cost).
 MORGANA_API FrameLighting frame_lighting(const Scene& scene);
 

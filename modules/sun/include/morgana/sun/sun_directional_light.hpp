@@ -8,6 +8,7 @@
 #include "morgana/atmosphere/refraction_table.hpp"
 #include "morgana/engine/export.hpp"
 #include "morgana/sun/sun_bands.hpp"
+#include "morgana/sun/sun_extent.hpp"
 
 namespace morgana::sun {
 
@@ -30,9 +31,17 @@ struct SunDirectionalLight {
 // 0.2% of the brightest channel of a 4x finer rule (tests/unit/sun/sun_directional_light_test.cpp).
 inline constexpr int kSunIrradianceCells = 32;
 
-// For a sun at true (elevation, azimuth), rad, with the bands of sun_bands(table.bands_nm, turbidity).
+// For a sun at true (elevation, azimuth), rad, with the bands of sun_bands(table.bands_nm, turbidity). The images'
+// apparent box (apparent_box with no margin) is most of the cost (~1.5 ms on lavapipe's 2 cores: every band's
+// table scanned).
 MORGANA_API SunDirectionalLight sun_directional_light(const atmosphere::RefractionTable& table,
                                                       const std::vector<SunBand>& bands, double true_elevation,
                                                       double azimuth, int irradiance_cells = kSunIrradianceCells);
+// The same with the box given: a frame has it already (SunPass::apparent_extent; its margin of a few pixels only
+// widens the quadrature's box).
+MORGANA_API SunDirectionalLight sun_directional_light(const atmosphere::RefractionTable& table,
+                                                      const std::vector<SunBand>& bands, double true_elevation,
+                                                      double azimuth, const ApparentBox& box,
+                                                      int irradiance_cells = kSunIrradianceCells);
 
 }  // namespace morgana::sun
