@@ -59,9 +59,13 @@ glm::dvec3 sun_image_irradiance(const atmosphere::RefractionTable& table, const 
     const double altitude = box.altitude_lo + (i + 0.5) * d_altitude;
     const std::vector<glsl::vec4> rays = ray_samples(table, bands, altitude);  // one row: the lookups once
     const double cell_angle = std::max(d_altitude, d_azimuth * std::cos(altitude));
-    for (int j = 0; j < cells; ++j)
+    // The box is centred on the sun's azimuth and a pixel's radiance depends on the azimuth difference only
+    // through the haversine (even): each column left of the centre stands for its mirror image too.
+    for (int j = 0; j < (cells + 1) / 2; ++j) {
+      const double mirrored = 2 * j + 1 == cells ? 1.0 : 2.0;
       e += pixel_rgb(gpu, rays, box.azimuth - box.azimuth_half_width + (j + 0.5) * d_azimuth, sun, cell_angle) *
-           (std::cos(altitude) * d_altitude * d_azimuth);
+           (mirrored * std::cos(altitude) * d_altitude * d_azimuth);
+    }
   }
   return e;
 }

@@ -116,10 +116,11 @@ TEST(SunDirectionalLight, IrradianceConvergesAndFollowsTheImage) {
     std::printf("sun %5.2f deg: %d cells vs %d: %.2e; E / (L Omega) = %.3f\n", elevation_deg, sun::kSunIrradianceCells,
                 4 * sun::kSunIrradianceCells, error, ratio);
     EXPECT_LT(error, 2e-3) << elevation_deg;
-    // The frame's box (SunPass::apparent_extent: a margin of 2 px + 1e-4 rad) gives the same light.
+    // The frame's box (SunPass::apparent_extent: a margin of 2 px + 1e-4 rad) gives the same light, within the
+    // coarser cells' error (the box is wider).
     const sun::ApparentBox frame_box = sun::apparent_box(table, bands, e, kAzimuth, sky::kSolarRadius, 2e-4);
     const auto framed = sun::sun_directional_light(table, bands, e, kAzimuth, frame_box);
-    EXPECT_LT(relative(framed.irradiance, fine.irradiance), 3e-3) << elevation_deg;
+    EXPECT_LT(relative(framed.irradiance, fine.irradiance), 5e-3) << elevation_deg;
     EXPECT_EQ(framed.radiance, coarse.radiance);
     if (fine.radiance.g > 0) {
       EXPECT_LT(ratio, previous_ratio) << elevation_deg;  // more flattened, then partly set

@@ -1,6 +1,6 @@
 // `morgana bench sky`: GPU time of the sky texture pass (median over frames, GpuTimer) and CPU time of the cook
 // step that feeds it every frame, of the ocean's sky irradiance (`irradiance_us`) and of the frame's lighting for
-// host objects (`frame_lighting_us`).
+// host objects (`frame_lighting_us`, with the sun pass's box; `frame_lighting_own_box_us`, finding it).
 #include <chrono>
 #include <iostream>
 #include <memory>
@@ -12,6 +12,8 @@
 #include "morgana/atmosphere/profiles.hpp"
 #include "morgana/ocean/surface_light.hpp"
 #include "morgana/scene/frame_lighting.hpp"
+#include "morgana/sky/solar.hpp"
+#include "morgana/sun/sun_extent.hpp"
 #include "morgana/testkit/sky_texture_reader.hpp"
 
 namespace {
@@ -53,26 +55,34 @@ double median_irradiance_us(uint32_t calls) {
 }
 
 // Median wall time of the frame's lighting for host objects (scene::frame_lighting) in us: the default scene's
-// sunset, the sun moving every frame, with the scene's refraction table built once beforehand.
-double median_frame_lighting_us(uint32_t calls) {
+// sunset, the sun moving every frame, the refraction table built once beforehand; with the sun's apparent box
+// given (a frame has it from the sun pass) and without.
+struct FrameLightingTimes {
+  double with_box_us, without_box_us;
+};
+FrameLightingTimes median_frame_lighting_us(uint32_t calls) {
   morgana::scene::Scene scene = morgana::scene::load_scene("default");
-  const morgana::scene::FrameLighting first = morgana::scene::frame_lighting(scene);  // builds the table: not timed
-  const auto prepared_table = [&] {
-    morgana::atmosphere::TableSettings settings;
-    settings.observer_height_m = scene.camera.height_m;
-    return morgana::atmosphere::build_refraction_table(morgana::atmosphere::load_profile(scene.atmosphere.profile),
-                                                       settings);
-  }();
-  std::vector<double> times;
-  double sink = first.sky.up_irradiance.g;
+  morgana::atmosphere::TableSettings settings;
+  settings.observer_height_m = scene.camera.height_m;
+  const morgana::atmosphere::RefractionTable table =
+      morgana::atmosphere::build_refraction_table(morgana::atmosphere::load_profile(scene.atmosphere.profile), settings);
+  const auto bands = morgana::sun::sun_bands(table.bands_nm, scene.sky.turbidity);
+  std::vector<double> with_box, without_box;
+  double sink = 0;
   for (uint32_t i = 0; i < calls; ++i) {
     scene.sun.elevation_deg = 5.0 - 6.0 * i / calls;
-    const auto start = std::chrono::steady_clock::now();
-    sink += morgana::scene::frame_lighting(scene, prepared_table).sky.up_irradiance.g;
-    times.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
+    const morgana::sun::ApparentBox box = morgana::sun::apparent_box(
+        table, bands, scene.sun.elevation_deg * kPi / 180.0, scene.sun.azimuth_deg * kPi / 180.0,
+        morgana::sky::kSolarRadius, 2e-4);
+    for (const bool given : {true, false}) {
+      const auto start = std::chrono::steady_clock::now();
+      sink += morgana::scene::frame_lighting(scene, table, given ? &box : nullptr).sky.up_irradiance.g;
+      (given ? with_box : without_box)
+          .push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
+    }
   }
   if (!(sink > 0)) throw morgana::Error("bench sky: no frame lighting");
-  return morgana::cli::median(times);
+  return {morgana::cli::median(with_box), morgana::cli::median(without_box)};
 }
 
 void run(const Options& o) {
@@ -91,7 +101,9 @@ void run(const Options& o) {
   out["median_ms"] = reader.median_pass_ms(sky, o.width, o.height, o.frames);
   out["cook_ms"] = median_cook_ms(1000);
   out["irradiance_us"] = median_irradiance_us(200);
-  out["frame_lighting_us"] = median_frame_lighting_us(50);
+  const FrameLightingTimes lighting = median_frame_lighting_us(50);
+  out["frame_lighting_us"] = lighting.with_box_us;
+  out["frame_lighting_own_box_us"] = lighting.without_box_us;
   std::cout << out.dump(2) << "\n";
 }
 
