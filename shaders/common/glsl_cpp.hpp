@@ -44,6 +44,7 @@ namespace {
 #include "common/ocean_spectrum_update.glsl"
 #include "common/ocean_surface.glsl"
 #include "common/tonemap.glsl"
+#include "common/aerial_perspective.glsl"
 }  // namespace
 
 // The float block the host uploads, widened for the shared camera formulas.

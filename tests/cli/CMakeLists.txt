@@ -20,3 +20,7 @@ set_tests_properties(integration.cli_output_paths PROPERTIES LABELS integration 
 add_test(NAME cli.ocean_height
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/ocean_height_test.py --morgana $<TARGET_FILE:morgana_cli>)
 set_tests_properties(cli.ocean_height PROPERTIES LABELS gpu TIMEOUT 120)
+# `morgana sky lighting`: its JSON keys (docs/integration.md §14) and its errors.
+add_test(NAME integration.cli_sky_lighting
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sky_lighting_test.py $<TARGET_FILE:morgana_cli>)
+set_tests_properties(integration.cli_sky_lighting PROPERTIES LABELS integration TIMEOUT 300)
