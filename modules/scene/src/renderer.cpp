@@ -21,6 +21,7 @@ struct Renderer::Impl {
   std::vector<std::unique_ptr<GpuTimer>> timers, display_timers;
   std::vector<uint64_t> timed_frame, display_timed_frame;  // the frame each timer holds
   FrameReport report;
+  std::optional<morgana::Camera> last_camera;  // the last recorded view's (lighting())
   uint64_t report_frame = 0;
   bool report_timed = false;
   Impl(Context& c, const RendererOptions& o) : ctx(c), options(o), executor(c), modules(c) {
@@ -197,6 +198,7 @@ void Renderer::record(VkCommandBuffer cmd, const FrameTarget& target, const Fram
   try {
     const morgana::Camera camera = view_camera(m.scene, target.image.extent, target.camera);
     const auto table = m.begin_view(frame, camera.position.z);
+    m.last_camera = camera;
     const graph::ImageHandle output = import_target(g, target);
     m.report = {};
     const SceneImages images = build_scene(g, m.executor, m.modules, m.scene, table, camera,
@@ -226,6 +228,7 @@ void Renderer::record_scene(VkCommandBuffer cmd, const SceneTarget& target, cons
     require_scene_target(target);
     const morgana::Camera camera = view_camera(m.scene, target.hdr.extent, target.camera);
     const auto table = m.begin_view(frame, camera.position.z);
+    m.last_camera = camera;
     m.report = {};
     images = import_scene_target(g, target);
     build_scene(g, m.executor, m.modules, m.scene, table, camera, images, m.report);  // the imports carry the results
@@ -277,6 +280,18 @@ void Renderer::record_display(VkCommandBuffer cmd, const DisplaySource& source, 
 double Renderer::pre_exposure() const { return 1.0; }
 
 tonemap::Stats Renderer::exposure() const { return impl_->modules.tonemapper.stats(); }
+
+FrameLighting Renderer::lighting() const {
+  const Impl& m = *impl_;
+  if (!m.prepared) throw InputError("Renderer: set_scene() before lighting()");
+  if (!m.modules.table || !m.last_camera) return frame_lighting(m.scene);
+  const SunPosition sun = sun_position(m.scene);
+  const sun::ApparentBox box =
+      m.modules.sun.apparent_extent({m.last_camera->gpu(), sun.elevation, sun.azimuth, m.scene.sky.turbidity});
+  Scene viewed = m.scene;
+  viewed.camera.height_m = m.last_camera->position.z;  // the host's camera, when it gave one
+  return frame_lighting(viewed, *m.modules.table, &box);
+}
 
 void Renderer::record(VkCommandBuffer cmd, const FrameTarget& target, bool time) {
   FrameLoop& frames = impl_->ctx.frames();

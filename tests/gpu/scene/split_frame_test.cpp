@@ -260,6 +260,22 @@ TEST_F(SplitFrameTest, TwoViewsOfOneFrameShareTheWaves) {
   destroy(ctx, first);
 }
 
+TEST_F(SplitFrameTest, TheRenderersLightingIsTheFramesLight) {
+  Renderer renderer(ctx);
+  renderer.set_scene(scene());
+  morgana::scene::render_offline(ctx, renderer, false);
+  const morgana::scene::FrameLighting frame = renderer.lighting();
+  const morgana::scene::FrameLighting reference = morgana::scene::frame_lighting(scene());
+  EXPECT_TRUE(frame.sun.visible);
+  for (int c = 0; c < 3; ++c) {
+    // The frame's box has the sun pass's pixel margin: another quadrature grid over the same images.
+    EXPECT_NEAR(frame.sun.irradiance[c], reference.sun.irradiance[c], 0.01 * reference.sun.irradiance[c]);
+    EXPECT_NEAR(frame.sun.direction[c], reference.sun.direction[c], 1e-12);
+    EXPECT_NEAR(frame.sky.up_irradiance[c], reference.sky.up_irradiance[c], 1e-12 * reference.sky.up_irradiance[c]);
+  }
+  EXPECT_GT(frame.sun.irradiance[0], frame.sun.irradiance[2]) << "a setting sun is red";
+}
+
 TEST_F(SplitFrameTest, BadTargetsSkipTheFrameWithAClearError) {
   std::string message;
   morgana::scene::RendererOptions options;

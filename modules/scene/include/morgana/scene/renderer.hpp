@@ -22,6 +22,7 @@
 #include "morgana/engine/frame_loop.hpp"
 #include "morgana/engine/resources.hpp"
 #include "morgana/engine/timing.hpp"
+#include "morgana/scene/frame_lighting.hpp"
 #include "morgana/scene/scene.hpp"
 #include "morgana/tonemap/tonemapper.hpp"
 
@@ -128,6 +129,10 @@ class MORGANA_API Renderer {
   // The exposure in use (EV100, the exposure scale, the metered luminance): as the GPU last wrote it, so after
   // the frames you have waited for; read without waiting. Before any completed frame: zeros.
   tonemap::Stats exposure() const;
+  // The light of the last recorded view's frame for the host's own objects (the sun as a directional light, sky
+  // and sea as SH9, haze to a point: frame_lighting.hpp), from the same table and sun the frame was drawn with.
+  // Computed on the calling thread (~1-2 ms); before any recorded frame, from the scene's camera (builds a table).
+  FrameLighting lighting() const;
 
   // The host has waited for frames 0 .. count - 1 (after its last fence at teardown).
   void frames_completed(uint64_t count);
