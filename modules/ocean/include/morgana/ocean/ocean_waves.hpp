@@ -39,7 +39,9 @@ struct WaveAmplitudes {
 MORGANA_API WaveAmplitudes wave_amplitudes(const OceanWavesSettings& settings);
 
 // What add() gives the surface pass. Image `field`: VK_FORMAT_R32G32B32A32_SFLOAT, size x size, a 2D array of
-// 2·cascade_count layers, FFT-grid texel (column, row) = world position (column, row)·patch/size (x along a row):
+// 2·cascade_count layers, texel (column, row) = the FFT's sample (column, row) (x along a row); sampled at
+// uv = x / patch, whose texel centres lie at (i + ½)/size, so the drawn sea is the FFT's field moved by half a texel
+// (+½ patch/size in x and y) — the same in every view and in SurfaceQuery:
 //   layer 2c     displacement of cascade c = (λDx, λDy, h, λDxy)   metres
 //   layer 2c + 1 slope of cascade c        = (hx, hy, λDxx, λDyy)  dimensionless
 // Sample layer l of cascade c at uv = x_world / patch_m[c] with a REPEAT sampler (the field is periodic), sum
