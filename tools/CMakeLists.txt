@@ -11,11 +11,27 @@ endif()
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
-# The demo window (GLFW surface, swapchain, keys, screenshots) for `morgana demo`.
+# Dear ImGui from Debian's libimgui-dev: the library, and its GLFW and Vulkan backends, which the package ships
+# only as sources among its examples; the demo compiles those two.
+pkg_check_modules(imgui REQUIRED IMPORTED_TARGET imgui)
+set(MORGANA_IMGUI_BACKENDS /usr/share/doc/libimgui-dev/examples/backends CACHE PATH
+    "folder with Dear ImGui's imgui_impl_glfw.cpp and imgui_impl_vulkan.cpp")
+set(imgui_backend_sources ${MORGANA_IMGUI_BACKENDS}/imgui_impl_glfw.cpp ${MORGANA_IMGUI_BACKENDS}/imgui_impl_vulkan.cpp)
+foreach(source IN LISTS imgui_backend_sources)
+  if(NOT EXISTS ${source})
+    message(FATAL_ERROR "Dear ImGui backend source ${source} not found: install libimgui-dev (tools/setup.sh) "
+                        "or set MORGANA_IMGUI_BACKENDS to the folder holding imgui_impl_glfw.cpp and imgui_impl_vulkan.cpp")
+  endif()
+endforeach()
+add_library(morgana_imgui_backends STATIC ${imgui_backend_sources})
+target_include_directories(morgana_imgui_backends PUBLIC ${imgui_INCLUDEDIR}/backends)
+target_link_libraries(morgana_imgui_backends PUBLIC PkgConfig::imgui Vulkan::Vulkan glfw)
+
+# The demo window (GLFW surface, swapchain, frames in flight, the panel, keys, captures) for `morgana demo`.
 file(GLOB demo_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/demo/window/*.cpp)
 add_library(morgana_demo STATIC ${demo_sources})
 target_include_directories(morgana_demo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli/demo/window)
-target_link_libraries(morgana_demo PUBLIC morgana::morgana morgana_image_io PRIVATE glfw)
+target_link_libraries(morgana_demo PUBLIC morgana::morgana morgana_image_io PRIVATE glfw morgana_imgui_backends)
 target_compile_options(morgana_demo PRIVATE ${MORGANA_WARNINGS})
 # cli/<group>/*.cpp: one folder per command group, added by cli/main.cpp; cli/common: what several groups share.
 file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/*/*.cpp)

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
   mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers vulkan-tools glslang-tools
-  libglm-dev libglfw3-dev libopenimageio-dev openimageio-tools libgtest-dev
+  libglm-dev libglfw3-dev libimgui-dev libopenimageio-dev openimageio-tools libgtest-dev
   libcli11-dev nlohmann-json3-dev libfftw3-dev
   xvfb xauth python3 python3-matplotlib
   clang libclang-rt-14-dev

@@ -1,7 +1,7 @@
 # The demo window (and its resize test). The GPU tests run it under a virtual X server
 # (xvfb-run: CI has no display) with validation on; vk_layer_settings.txt here makes the layer also log to stdout,
 # so messages while the device and instance are destroyed (leaked objects) fail the tests through the regex.
-add_executable(morgana_unit_demo_controls controls_test.cpp)
+add_executable(morgana_unit_demo_controls controls_test.cpp scene_edit_test.cpp)
 target_link_libraries(morgana_unit_demo_controls PRIVATE morgana_demo GTest::gtest GTest::gtest_main)
 target_compile_options(morgana_unit_demo_controls PRIVATE ${MORGANA_WARNINGS})
 add_test(NAME demo.controls COMMAND morgana_unit_demo_controls)  # one test: it carries both labels
@@ -12,35 +12,46 @@ add_test(NAME demo.no_display COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --
 set_tests_properties(demo.no_display PROPERTIES LABELS "unit;demo"
                      PASS_REGULAR_EXPRESSION "no display: .*use `morgana render --scene \\.\\.\\. --out file\\.png`")
 
-find_program(MORGANA_XVFB_RUN xvfb-run)
-if(NOT MORGANA_XVFB_RUN)
-  message(STATUS "xvfb-run not found: the demo window tests are not registered")
-  return()
-endif()
-
+# The window tests run through xvfb.sh: under xvfb-run, or skipped (exit 77) with a message where it is missing.
+set(xvfb ${CMAKE_CURRENT_SOURCE_DIR}/xvfb.sh)
 add_executable(morgana_demo_png_check png_check.cpp)
 target_link_libraries(morgana_demo_png_check PRIVATE morgana::morgana morgana_testkit morgana_image_io)
 target_compile_options(morgana_demo_png_check PRIVATE ${MORGANA_WARNINGS})
 
 set(out ${CMAKE_BINARY_DIR}/test-out/demo)
 file(MAKE_DIRECTORY ${out})
-# demo.<name>: runs the demo at 320×180 with `demo_args`, writing <name>.png; demo.<name>.check then checks it.
+set(demo_env "MORGANA_VALIDATION=1;VK_LAYER_SETTINGS_PATH=${CMAKE_CURRENT_SOURCE_DIR}")
+set(validation_regex "Validation (Performance )?(Error|Warning)")
+# demo.<name>: runs the demo at 320×180 with the panel shown and `demo_args`, writing <name>.png (the tone-mapped
+# frame: screenshots leave the panel out); demo.<name>.check then checks it with `check_args`.
 function(morgana_demo_test name check_args)
   add_test(NAME demo.${name}
-           COMMAND ${MORGANA_XVFB_RUN} -a $<TARGET_FILE:morgana_cli> demo --scene default --width 320 --height 180
+           COMMAND ${xvfb} $<TARGET_FILE:morgana_cli> demo --scene default --width 320 --height 180
                    ${ARGN} --screenshot ${out}/${name}.png)
   # One X server at a time: `xvfb-run -a` picks a free display number but two starting together can pick the same.
-  set_tests_properties(demo.${name} PROPERTIES LABELS "gpu;demo" TIMEOUT 120 FIXTURES_SETUP demo_${name} RESOURCE_LOCK xvfb
-                       ENVIRONMENT "MORGANA_VALIDATION=1;VK_LAYER_SETTINGS_PATH=${CMAKE_CURRENT_SOURCE_DIR}"
-                       FAIL_REGULAR_EXPRESSION "Validation (Performance )?(Error|Warning)")
-  add_test(NAME demo.${name}.check COMMAND morgana_demo_png_check ${out}/${name}.png 320 180 ${check_args})
+  set_tests_properties(demo.${name} PROPERTIES LABELS "gpu;demo" TIMEOUT 120 FIXTURES_SETUP demo_${name}
+                       RESOURCE_LOCK xvfb SKIP_RETURN_CODE 77 ENVIRONMENT "${demo_env}"
+                       FAIL_REGULAR_EXPRESSION "${validation_regex}")
+  add_test(NAME demo.${name}.check COMMAND ${xvfb} --no-server $<TARGET_FILE:morgana_demo_png_check>
+                                           ${out}/${name}.png 320 180 ${check_args})
   set_tests_properties(demo.${name}.check PROPERTIES LABELS "gpu;demo" TIMEOUT 60 FIXTURES_REQUIRED demo_${name}
-                       ENVIRONMENT "VK_LAYER_SETTINGS_PATH=${CMAKE_CURRENT_SOURCE_DIR}"
-                       FAIL_REGULAR_EXPRESSION "Validation (Performance )?(Error|Warning)")
+                       SKIP_RETURN_CODE 77 ENVIRONMENT "VK_LAYER_SETTINGS_PATH=${CMAKE_CURRENT_SOURCE_DIR}"
+                       FAIL_REGULAR_EXPRESSION "${validation_regex}")
 endfunction()
 
 morgana_demo_test(screenshot "" --frames 10)
 morgana_demo_test(resize "" --frames 10 --resize-test)
 # The first frame against the offline render of the same scene (same simulated time): what the window shows is
-# what the renderer drew.
-morgana_demo_test(first_frame "--compare-scene;default" --frames 1)
+# what the renderer drew. Its EXR capture (the frame's second view, linear radiance) against the offline HDR render.
+morgana_demo_test(first_frame "--compare-scene;default;--exr;${out}/first_frame.exr" --frames 1 --exr ${out}/first_frame.exr)
+
+# A panel change changes the picture: the same edits the widgets make, given as --set after 3 frames (manual
+# exposure, so the meter does not undo the change). Turbidity 2 -> 8 brightens the twilight sky and sea.
+set(panel_edits --frames 8 --set-after 3 --set tonemap.auto_exposure=false --set tonemap.ev=-1)
+morgana_demo_test(panel_turbidity_2 "" ${panel_edits} --set sky.turbidity=2)
+morgana_demo_test(panel_turbidity_8 "--brighter-than;${out}/panel_turbidity_2.png;1.15" ${panel_edits} --set sky.turbidity=8)
+set_tests_properties(demo.panel_turbidity_8.check PROPERTIES FIXTURES_REQUIRED "demo_panel_turbidity_8;demo_panel_turbidity_2")
+# A change the renderer refuses (no such profile) is shown in the panel and the demo goes on with the old scene.
+morgana_demo_test(panel_refused "" --frames 4 --set-after 2 --set atmosphere.profile=no-such-profile)
+set_tests_properties(demo.panel_refused PROPERTIES
+                     PASS_REGULAR_EXPRESSION "panel: atmosphere.profile = \"no-such-profile\" refused: .*no-such-profile")

@@ -60,19 +60,34 @@ void write_exr(const std::string& path, const ImageF& image) {
   write(path, image.width, image.height, OIIO::TypeDesc::HALF, image.rgba.data());
 }
 
-Image8 read_png(const std::string& path) {
+namespace {
+// RGBA rows top to bottom in `T` (a missing alpha is `opaque`).
+template <typename T>
+std::vector<T> read_rgba(const std::string& path, OIIO::TypeDesc type, T opaque, uint32_t& width, uint32_t& height) {
   auto in = OIIO::ImageInput::open(path);
   if (!in) throw InputError("cannot read " + path + ": " + OIIO::geterror());
   const OIIO::ImageSpec& spec = in->spec();
-  Image8 image;
-  image.width = uint32_t(spec.width);
-  image.height = uint32_t(spec.height);
-  std::vector<uint8_t> pixels(size_t(spec.width) * spec.height * spec.nchannels);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, pixels.data()))
+  width = uint32_t(spec.width);
+  height = uint32_t(spec.height);
+  std::vector<T> pixels(size_t(spec.width) * spec.height * spec.nchannels);
+  if (!in->read_image(0, 0, 0, spec.nchannels, type, pixels.data()))
     throw InputError("cannot read " + path + ": " + in->geterror());
-  image.rgba.resize(size_t(spec.width) * spec.height * 4, 255);
+  std::vector<T> rgba(size_t(spec.width) * spec.height * 4, opaque);
   for (size_t i = 0; i < size_t(spec.width) * spec.height; ++i)
-    for (int c = 0; c < std::min(spec.nchannels, 4); ++c) image.rgba[4 * i + c] = pixels[i * spec.nchannels + c];
+    for (int c = 0; c < std::min(spec.nchannels, 4); ++c) rgba[4 * i + c] = pixels[i * spec.nchannels + c];
+  return rgba;
+}
+}  // namespace
+
+Image8 read_png(const std::string& path) {
+  Image8 image;
+  image.rgba = read_rgba<uint8_t>(path, OIIO::TypeDesc::UINT8, 255, image.width, image.height);
+  return image;
+}
+
+ImageF read_exr(const std::string& path) {
+  ImageF image;
+  image.rgba = read_rgba<float>(path, OIIO::TypeDesc::FLOAT, 1.0f, image.width, image.height);
   return image;
 }
 

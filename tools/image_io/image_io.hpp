@@ -23,6 +23,7 @@ Image8 encode_srgb8(const ImageF& linear);
 void write_png(const std::string& path, const Image8& image);
 void write_exr(const std::string& path, const ImageF& image);
 Image8 read_png(const std::string& path);
+ImageF read_exr(const std::string& path);  // any channel count, as RGBA float
 // Fails early with an error naming the path when `path`'s folder doesn't exist or can't be written.
 void check_writable(const std::string& path);
 // "png" or "exr" from the file name; InputError for anything else.

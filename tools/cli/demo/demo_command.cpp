@@ -1,4 +1,5 @@
-// `morgana demo`: the scene in a GLFW window with keys for time of day, sky, atmosphere, wind and tone mapping.
+// `morgana demo`: the scene in a GLFW window with a Dear ImGui panel of every scene key, and keys for time of day,
+// sky, atmosphere, wind and tone mapping.
 #include "commands.hpp"
 #include "demo.hpp"
 
@@ -9,7 +10,13 @@ void morgana::cli::add_demo_commands(CLI::App& root) {
   cmd->add_option("--width", opts->width, "window width in pixels [16, 8192] (default: the scene's)");
   cmd->add_option("--height", opts->height, "window height in pixels [16, 8192] (default: the scene's)");
   cmd->add_option("--frames", opts->frames, "run this many frames, then exit (for tests)");
-  cmd->add_option("--screenshot", opts->screenshot, "write a PNG of the last frame, then exit (after --frames, default 1)");
+  cmd->add_option("--screenshot", opts->screenshot,
+                  "write a PNG of the last frame (tone-mapped, without the panel), then exit (after --frames, default 1)");
+  cmd->add_option("--exr", opts->exr, "write an EXR of the last frame's linear radiance, then exit (after --frames, default 1)");
+  cmd->add_flag("--hide-panel", opts->hide_panel, "start with the panel hidden (H shows it)");
+  cmd->add_option("--set", opts->set,
+                  "KEY=VALUE: change a scene key the way the panel's widgets do (repeatable; e.g. sky.turbidity=8)");
+  cmd->add_option("--set-after", opts->set_after, "apply the --set changes before this frame (default 0)");
   cmd->add_flag("--resize-test", opts->resize_test, "resize the window a few times while running (swapchain recreation)");
   cmd->add_flag("--validation", opts->validation,
                 "Khronos validation on; exit 1 on any warning or error (also MORGANA_VALIDATION=1)");

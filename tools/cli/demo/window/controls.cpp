@@ -58,6 +58,7 @@ std::string apply(const KeyPress& press, scene::Scene& s) {
       s.tonemap.auto_exposure = !s.tonemap.auto_exposure;
       return s.tonemap.auto_exposure ? "auto exposure on (E adds compensation)" : "auto exposure off (manual EV)";
     case Key::screenshot:
+    case Key::panel:
     case Key::quit: break;
   }
   return {};
@@ -69,10 +70,11 @@ const char* key_help() {
          "  T / Shift+T      turbidity +/- 0.5   [1, 10]\n"
          "  P                atmosphere profile: standard, thesis-inferior, mock-mirage, duct\n"
          "  W / Shift+W      wind +/- 1 m/s      [0, 40]\n"
-         "  M                tone mapper: uncharted2, reinhard, reinhard_white, linear\n"
+         "  M                tone mapper: the scene table's operators in turn\n"
          "  E / Shift+E      exposure +/- 0.5 EV [-20, 20]\n"
          "  A                auto exposure on/off\n"
-         "  S or F12         screenshot (PNG in the current folder)\n"
+         "  S or F12         screenshot (PNG of the tone-mapped frame, in the current folder)\n"
+         "  H                hide / show the panel (every scene key, GPU times, PNG and EXR captures)\n"
          "  Esc              quit\n";
 }
 

@@ -6,7 +6,7 @@
 
 namespace morgana::demo {
 
-enum class Key { sun_up, sun_down, turbidity, profile, wind, tonemapper, exposure, auto_exposure, screenshot, quit };
+enum class Key { sun_up, sun_down, turbidity, profile, wind, tonemapper, exposure, auto_exposure, screenshot, panel, quit };
 
 struct KeyPress {
   Key key;
@@ -14,7 +14,7 @@ struct KeyPress {
 };
 
 // Changes the scene for one key press and returns what changed, for the console ("turbidity 3.5"). A step that
-// would leave a parameter's range stops at the limit and says so. Screenshot and quit leave the scene alone.
+// would leave a parameter's range stops at the limit and says so. Screenshot, panel and quit leave the scene alone.
 std::string apply(const KeyPress& press, scene::Scene& scene);
 
 // The key list printed on start.

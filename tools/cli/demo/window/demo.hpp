@@ -1,7 +1,9 @@
 #pragma once
-// `morgana demo`: the scene in a window, with keys for the sun, sky, atmosphere, wind and tone mapping.
+// `morgana demo`: the scene in a window with a Dear ImGui panel and keys; the reference host of
+// docs/integration.md (frames in flight, swapchain, teardown).
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace morgana::demo {
 
@@ -9,9 +11,13 @@ struct Options {
   std::string scene = "default";  // built-in name or JSON file
   uint32_t width = 0, height = 0; // window size; 0: the scene's resolution
   uint32_t frames = 0;            // run this many frames, then exit; 0: until Esc or the window closes
-  std::string screenshot;         // write a PNG of the last frame, then exit
+  std::string screenshot;         // write a PNG of the last frame (tone-mapped, without the panel), then exit
+  std::string exr;                // write an EXR of the last frame's linear radiance, then exit
   bool resize_test = false;       // resize the window a few times while running
   bool validation = false;        // also MORGANA_VALIDATION=1: fail on any validation message
+  bool hide_panel = false;        // start with the panel hidden (H shows it)
+  std::vector<std::string> set;   // KEY=VALUE edits applied as the panel's widgets apply theirs...
+  uint32_t set_after = 0;         // ...before frame `set_after` is recorded
 };
 
 // Throws morgana::InputError for bad options or scenes, morgana::Error for everything else (no display

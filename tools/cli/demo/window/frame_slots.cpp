@@ -1,5 +1,7 @@
 #include "frame_slots.hpp"
 
+#include <algorithm>
+
 #include "morgana/engine/context.hpp"
 #include "morgana/engine/vk_check.hpp"
 
@@ -25,7 +27,6 @@ FrameSlots::FrameSlots(Context& ctx, uint32_t count) : ctx_(ctx), slots_(count) 
 }
 
 FrameSlots::~FrameSlots() {
-  vkDeviceWaitIdle(ctx_.device());
   for (FrameSlot& slot : slots_) {
     vkDestroySemaphore(ctx_.device(), slot.image_acquired, ctx_.allocator());
     vkDestroyFence(ctx_.device(), slot.done, ctx_.allocator());
@@ -33,8 +34,29 @@ FrameSlots::~FrameSlots() {
   vkDestroyCommandPool(ctx_.device(), pool_, ctx_.allocator());  // frees the command buffers
 }
 
-void FrameSlots::wait(const FrameSlot& slot) const {
+void FrameSlots::submitted(FrameSlot& slot, uint64_t frame) {
+  slot.frame = frame;
+  slot.in_flight = true;
+}
+
+void FrameSlots::retire(FrameSlot& slot) {
+  slot.in_flight = false;
+  completed_ = std::max(completed_, slot.frame + 1);
+}
+
+void FrameSlots::wait(FrameSlot& slot) {
+  if (!slot.in_flight) return;
   VK_CHECK(vkWaitForFences(ctx_.device(), 1, &slot.done, VK_TRUE, UINT64_MAX));
+  retire(slot);
+}
+
+bool FrameSlots::poll(FrameSlot& slot) {
+  if (!slot.in_flight) return true;
+  const VkResult status = vkGetFenceStatus(ctx_.device(), slot.done);
+  if (status == VK_NOT_READY) return false;
+  VK_CHECK(status);
+  retire(slot);
+  return true;
 }
 
 }  // namespace morgana::demo

@@ -5,9 +5,12 @@
 
 namespace morgana::demo {
 
-void FrameStats::add(double interval_ms, const std::vector<PassTime>& gpu) {
+void FrameStats::add_interval(double interval_ms) {
   ++frames_;
   interval_sum_ms_ += interval_ms;
+}
+
+void FrameStats::add_gpu(const std::vector<PassTime>& gpu) {
   if (gpu.empty()) return;
   ++timed_frames_;
   for (const PassTime& t : gpu) {
@@ -20,13 +23,18 @@ void FrameStats::add(double interval_ms, const std::vector<PassTime>& gpu) {
   }
 }
 
-std::string FrameStats::summary() const {
+std::string FrameStats::interval_summary() const {
   if (frames_ == 0) return "no frames";
   const double interval = interval_sum_ms_ / double(frames_);
-  char text[128];
+  char text[64];
   std::snprintf(text, sizeof text, "%.1f ms (%.0f fps)", interval, interval > 0 ? 1000.0 / interval : 0.0);
-  std::string line = text;
+  return text;
+}
+
+std::string FrameStats::summary() const {
+  std::string line = interval_summary();
   if (timed_frames_ == 0) return line;
+  char text[128];
   std::snprintf(text, sizeof text, " | GPU %.2f ms:", gpu_sum_ms_ / double(timed_frames_));
   line += text;
   for (size_t i = 0; i < pass_order_.size(); ++i) {

@@ -21,26 +21,33 @@ Screenshot::Screenshot(Context& ctx, const ImageRef& image, std::string path)
 
 Screenshot::~Screenshot() { destroy(ctx_, pixels_); }
 
-void Screenshot::record(VkCommandBuffer cmd) {
+void copy_to_host(VkCommandBuffer cmd, const ImageRef& image, const Buffer& pixels) {
   VkBufferImageCopy region{};
   region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-  region.imageExtent = {image_.extent.width, image_.extent.height, 1};
-  vkCmdCopyImageToBuffer(cmd, image_.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, pixels_.buffer, 1, &region);
-  // Reads need no availability operation, so the image goes to presentation after the copy with no access.
-  image_barrier(cmd, image_.image, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_NONE,
-                VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
+  region.imageExtent = {image.extent.width, image.extent.height, 1};
+  vkCmdCopyImageToBuffer(cmd, image.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, pixels.buffer, 1, &region);
   VkBufferMemoryBarrier2 to_host{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
   to_host.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
   to_host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
   to_host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
   to_host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
   to_host.srcQueueFamilyIndex = to_host.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  to_host.buffer = pixels_.buffer;
+  to_host.buffer = pixels.buffer;
   to_host.size = VK_WHOLE_SIZE;
   VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
   dep.bufferMemoryBarrierCount = 1;
   dep.pBufferMemoryBarriers = &to_host;
   vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+void Screenshot::record(VkCommandBuffer cmd) {
+  copy_to_host(cmd, image_, pixels_);
+  // The panel's pass draws over the image after the copy has read it (write after read: no access to make
+  // available, only the order).
+  image_barrier(cmd, image_.image, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE,
+                VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
 }
 
 void Screenshot::save() const {
@@ -55,10 +62,10 @@ void Screenshot::save() const {
   io::write_png(path_, png);
 }
 
-std::string next_screenshot_name(int& last) {
+std::string next_screenshot_name(int& last, const char* extension) {
   while (true) {
-    char name[32];
-    std::snprintf(name, sizeof name, "morgana-demo-%03d.png", ++last);
+    char name[40];
+    std::snprintf(name, sizeof name, "morgana-demo-%03d.%s", ++last, extension);
     if (!std::filesystem::exists(name)) return name;
   }
 }

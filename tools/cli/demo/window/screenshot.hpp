@@ -1,7 +1,8 @@
 #pragma once
-// A copy of a swapchain image on its way to a PNG. The frame leaves the image in TRANSFER_SRC_OPTIMAL;
-// record() copies it into a host buffer and hands the image on to presentation; save() writes the PNG once that
-// frame's fence has signalled. The bytes are already display-encoded (SRGB format, or the renderer's curve).
+// A copy of a swapchain image on its way to a PNG: the tone-mapped frame, before the panel is drawn over it.
+// morgana leaves the image in TRANSFER_SRC_OPTIMAL; record() copies it into a host buffer and hands the image on
+// to the panel's render pass; save() writes the PNG once that frame's fence has signalled. The bytes are already
+// display-encoded (SRGB format, or the renderer's curve).
 #include <vulkan/vulkan.h>
 
 #include <string>
@@ -17,7 +18,7 @@ class Screenshot {
   Screenshot(const Screenshot&) = delete;
   Screenshot& operator=(const Screenshot&) = delete;
 
-  void record(VkCommandBuffer cmd);  // image: TRANSFER_SRC_OPTIMAL -> PRESENT_SRC_KHR
+  void record(VkCommandBuffer cmd);  // image: TRANSFER_SRC_OPTIMAL -> COLOR_ATTACHMENT_OPTIMAL
   void save() const;                 // after the frame completed
   const std::string& path() const { return path_; }
 
@@ -30,6 +31,9 @@ class Screenshot {
 
 // The first of morgana-demo-001.png, -002.png, ... after number `last` that does not exist in the current folder;
 // `last` becomes its number (so a screenshot still in flight is not overwritten by the next).
-std::string next_screenshot_name(int& last);
+std::string next_screenshot_name(int& last, const char* extension = "png");
+
+// Copies `image` (TRANSFER_SRC_OPTIMAL) into the host-visible `pixels`, made visible to the host after the fence.
+void copy_to_host(VkCommandBuffer cmd, const ImageRef& image, const Buffer& pixels);
 
 }  // namespace morgana::demo

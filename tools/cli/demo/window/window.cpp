@@ -29,6 +29,7 @@ std::optional<Key> key_of(int glfw_key) {
     case GLFW_KEY_A: return Key::auto_exposure;
     case GLFW_KEY_S:
     case GLFW_KEY_F12: return Key::screenshot;
+    case GLFW_KEY_H: return Key::panel;
     case GLFW_KEY_ESCAPE: return Key::quit;
     default: return std::nullopt;
   }

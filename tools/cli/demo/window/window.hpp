@@ -32,6 +32,7 @@ class Window {
   void wait_events();  // sleeps until an event or 0.1 s (while minimised)
   std::vector<KeyPress> take_key_presses();
   bool take_resized();  // whether the framebuffer changed size since the last call
+  GLFWwindow* handle() const { return window_; }  // for Dear ImGui's GLFW backend
 
   // What GLFW's callbacks collect between polls.
   struct Events {
