@@ -45,11 +45,20 @@ morgana_demo_test(resize "" --frames 10 --resize-test)
 # what the renderer drew. Its EXR capture (the frame's second view, linear radiance) against the offline HDR render.
 morgana_demo_test(first_frame "--compare-scene;default;--exr;${out}/first_frame.exr" --frames 1 --exr ${out}/first_frame.exr)
 
+# The panel is drawn over the frame in the window (the window screenshot differs from the tone-mapped one where the
+# panel is: 0.63 of the pixels at 320x180 on lavapipe, the check asks for 0.3), and not at all when hidden.
+morgana_demo_test(panel_shown "--differs-from;${out}/panel_shown_window.png;0.3" --frames 3
+                  --window-screenshot ${out}/panel_shown_window.png)
+morgana_demo_test(panel_hidden "--matches;${out}/panel_hidden_window.png" --frames 3 --hide-panel
+                  --window-screenshot ${out}/panel_hidden_window.png)
+
 # A panel change changes the picture: the same edits the widgets make, given as --set after 3 frames (manual
-# exposure, so the meter does not undo the change). Turbidity 2 -> 8 brightens the twilight sky and sea.
-set(panel_edits --frames 8 --set-after 3 --set tonemap.auto_exposure=false --set tonemap.ev=-1)
+# exposure, so the meter does not undo the change). Turbidity 2 -> 8 in the default twilight (sun 0.45 deg below
+# the horizon): the hazier sky scatters more light around the set sun, mostly blue; the mean colour rises by
+# 1.51 on lavapipe (EV 15), the check asks for 1.3.
+set(panel_edits --frames 8 --set-after 3 --set tonemap.auto_exposure=false --set tonemap.ev=15)
 morgana_demo_test(panel_turbidity_2 "" ${panel_edits} --set sky.turbidity=2)
-morgana_demo_test(panel_turbidity_8 "--brighter-than;${out}/panel_turbidity_2.png;1.15" ${panel_edits} --set sky.turbidity=8)
+morgana_demo_test(panel_turbidity_8 "--brighter-than;${out}/panel_turbidity_2.png;1.3" ${panel_edits} --set sky.turbidity=8)
 set_tests_properties(demo.panel_turbidity_8.check PROPERTIES FIXTURES_REQUIRED "demo_panel_turbidity_8;demo_panel_turbidity_2")
 # A change the renderer refuses (no such profile) is shown in the panel and the demo goes on with the old scene.
 morgana_demo_test(panel_refused "" --frames 4 --set-after 2 --set atmosphere.profile=no-such-profile)

@@ -2,14 +2,17 @@
 // --compare-scene NAME: it must also match the renderer's offline frame of that scene (docs/design.md §14
 // tolerance: at most 0.1% of channels off by more than 5/255), which proves the swapchain path presents what the
 // renderer drew (channel order, encoding, orientation); with --exr FILE, the demo's EXR capture of the same frame
-// must match the offline linear radiance (at most 0.1% of channels off by more than 1% + 1e-4).
+// must match the offline linear radiance (at most 0.1% of channels off by more than 2% + 1e-4).
 // --brighter-than OTHER.png FACTOR: the mean colour (all three channels' mean of the 8-bit values) must be at least
 // FACTOR times OTHER's (a panel change that must brighten the picture did).
+// --differs-from OTHER.png FRACTION: at least FRACTION of the pixels differ from OTHER's by more than 5/255 in some
+// channel (the window screenshot shows the panel over the frame); --matches OTHER.png: none does (a hidden panel).
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <stdexcept>
 #include <string>
 
 #include "image_io.hpp"
@@ -21,7 +24,7 @@ namespace {
 constexpr int kMinRange = 16;           // levels between darkest and brightest value of some channel
 constexpr int kTolerance = 5;           // per channel, of 255
 constexpr double kMaxOverFraction = 1e-3;
-constexpr double kHdrRelative = 1e-2, kHdrAbsolute = 1e-4;  // EXR: half floats, against the float render
+constexpr double kHdrRelative = 2e-2, kHdrAbsolute = 1e-4;  // EXR: half floats; the demo's table is of the quantised eye height
 
 int fail(const std::string& why) {
   std::fprintf(stderr, "png_check: FAIL: %s\n", why.c_str());
@@ -87,6 +90,20 @@ std::array<double, 3> mean_colour(const morgana::io::Image8& png) {
   return sum;
 }
 
+double fraction_differing(const morgana::io::Image8& png, const std::string& other_path) {
+  const morgana::io::Image8 other = morgana::io::read_png(other_path);
+  if (other.width != png.width || other.height != png.height) throw std::runtime_error(other_path + " has another size");
+  size_t differing = 0;
+  for (size_t i = 0; i < png.rgba.size(); i += 4) {
+    bool differs = false;
+    for (int c = 0; c < 3; ++c) differs |= std::abs(int(png.rgba[i + c]) - int(other.rgba[i + c])) > kTolerance;
+    differing += differs;
+  }
+  const double fraction = double(differing) / double(png.rgba.size() / 4);
+  std::printf("png_check: %.4f of the pixels differ from %s by more than %d/255\n", fraction, other_path.c_str(), kTolerance);
+  return fraction;
+}
+
 int compare_brightness(const morgana::io::Image8& png, const std::string& other_path, double factor) {
   const morgana::io::Image8 other = morgana::io::read_png(other_path);
   const std::array<double, 3> a = mean_colour(png), b = mean_colour(other);
@@ -101,18 +118,24 @@ int compare_brightness(const morgana::io::Image8& png, const std::string& other_
 int main(int argc, char** argv) {
   if (argc < 4) {
     std::fprintf(stderr,
-                 "usage: %s FILE.png WIDTH HEIGHT [--compare-scene NAME [--exr FILE.exr]] [--brighter-than OTHER.png FACTOR]\n",
+                 "usage: %s FILE.png WIDTH HEIGHT [--compare-scene NAME [--exr FILE.exr]] [--brighter-than OTHER.png FACTOR]\n"
+                 "       [--differs-from OTHER.png FRACTION] [--matches OTHER.png]\n",
                  argv[0]);
     return 2;
   }
-  std::string scene_name, exr_path, brighter_than;
-  double factor = 0;
+  std::string scene_name, exr_path, brighter_than, differs_from, matches;
+  double factor = 0, min_fraction = 0;
   for (int i = 4; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--compare-scene" && i + 1 < argc) {
       scene_name = argv[++i];
     } else if (arg == "--exr" && i + 1 < argc) {
       exr_path = argv[++i];
+    } else if (arg == "--differs-from" && i + 2 < argc) {
+      differs_from = argv[++i];
+      min_fraction = std::atof(argv[++i]);
+    } else if (arg == "--matches" && i + 1 < argc) {
+      matches = argv[++i];
     } else if (arg == "--brighter-than" && i + 2 < argc) {
       brighter_than = argv[++i];
       factor = std::atof(argv[++i]);
@@ -140,6 +163,9 @@ int main(int argc, char** argv) {
     if (range < kMinRange) return fail("the screenshot is (nearly) uniform");
     if (!scene_name.empty())
       if (int r = compare_with_offline(png, scene_name, exr_path)) return r;
+    if (!differs_from.empty() && !(fraction_differing(png, differs_from) >= min_fraction))
+      return fail("fewer pixels than " + std::to_string(min_fraction) + " differ from " + differs_from);
+    if (!matches.empty() && fraction_differing(png, matches) > 0) return fail("pixels differ from " + matches);
     if (!brighter_than.empty()) return compare_brightness(png, brighter_than, factor);
     return 0;
   } catch (const std::exception& e) {

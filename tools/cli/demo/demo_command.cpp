@@ -13,6 +13,8 @@ void morgana::cli::add_demo_commands(CLI::App& root) {
   cmd->add_option("--screenshot", opts->screenshot,
                   "write a PNG of the last frame (tone-mapped, without the panel), then exit (after --frames, default 1)");
   cmd->add_option("--exr", opts->exr, "write an EXR of the last frame's linear radiance, then exit (after --frames, default 1)");
+  cmd->add_option("--window-screenshot", opts->window_screenshot,
+                  "write a PNG of the last frame as the window shows it (panel included), then exit");
   cmd->add_flag("--hide-panel", opts->hide_panel, "start with the panel hidden (H shows it)");
   cmd->add_option("--set", opts->set,
                   "KEY=VALUE: change a scene key the way the panel's widgets do (repeatable; e.g. sky.turbidity=8)");

@@ -50,6 +50,7 @@ struct Surface {
 // What a frame in flight writes to files once its fence has signalled.
 struct Captures {
   std::unique_ptr<Screenshot> png;
+  std::unique_ptr<Screenshot> window;  // with the panel
   std::unique_ptr<HdrCapture> exr;
 };
 
@@ -91,6 +92,9 @@ class Demo {
   bool try_scene(const scene::Scene& candidate, const std::string& what);
   scene::Scene framed(const scene::Scene& s, VkExtent2D extent) const;  // at this frame's time and size
   double scene_time() const;
+  bool last_frame() const {  // the frame about to be drawn ends the run
+    return options_.frames && frame_ + 1 >= options_.frames && (!resize_test_ || resize_test_->finished());
+  }
   void wait_for(FrameSlot& slot);
   void poll_in_flight();
   void wait_all();
@@ -123,6 +127,7 @@ class Demo {
   std::string pending_png_, pending_exr_;  // asked for by a key or the panel
   int capture_number_ = 0;
   FrameStats title_stats_, total_stats_;
+  std::string frame_time_;  // the mean frame interval of the title's last period
 };
 
 void Demo::run() {
@@ -134,7 +139,7 @@ void Demo::run() {
       window_.wait_events();
       continue;
     }
-    const bool last = options_.frames && frame_ + 1 >= options_.frames && (!resize_test_ || resize_test_->finished());
+    const bool last = last_frame();
     const std::string png = last && !options_.screenshot.empty() ? options_.screenshot : pending_png_;
     const std::string exr = last && !options_.exr.empty() ? options_.exr : pending_exr_;
     if (!draw_frame(png, exr)) continue;
@@ -145,6 +150,7 @@ void Demo::run() {
     if (last) break;
     if (seconds(Clock::now() - last_title_) >= kTitleInterval_s) {
       window_.set_title(title());
+      frame_time_ = title_stats_.interval_summary();
       title_stats_.clear();
       last_title_ = Clock::now();
     }
@@ -249,6 +255,10 @@ void Demo::save_captures(const FrameSlot& slot) {
     c.png->save();
     std::cout << "wrote " << c.png->path() << "\n";
   }
+  if (c.window) {
+    c.window->save();
+    std::cout << "wrote " << c.window->path() << " (the window, panel included)\n";
+  }
   if (c.exr) {
     c.exr->save();
     std::cout << "wrote " << c.exr->path() << "\n";
@@ -308,7 +318,7 @@ bool Demo::draw_frame(const std::string& png_path, const std::string& exr_path) 
 
   // The panel, and the edits of its widgets (or --set's) applied to this frame.
   imgui_->begin_frame();
-  const std::string frame_time = title_stats_.interval_summary();
+  const std::string frame_time = frame_time_.empty() ? total_stats_.interval_summary() : frame_time_;
   const PanelActions actions =
       panel_visible_ ? draw_scene_panel({scene_, timings_, frame_time, error_}) : PanelActions{};
   if (frame_ == options_.set_after)
@@ -323,6 +333,8 @@ bool Demo::draw_frame(const std::string& png_path, const std::string& exr_path) 
   Captures captures;
   if (!png_path.empty() && swapchain_.transfer_src) captures.png = std::make_unique<Screenshot>(ctx_, image, png_path);
   if (!exr_path.empty()) captures.exr = std::make_unique<HdrCapture>(ctx_, swapchain_.extent, exr_path);
+  if (last_frame() && !options_.window_screenshot.empty() && swapchain_.transfer_src)
+    captures.window = std::make_unique<Screenshot>(ctx_, image, options_.window_screenshot, Screenshot::Of::window);
 
   VK_CHECK(vkResetFences(ctx_.device(), 1, &slot.done));
   VK_CHECK(vkResetCommandBuffer(slot.cmd, 0));
@@ -342,6 +354,7 @@ bool Demo::draw_frame(const std::string& png_path, const std::string& exr_path) 
   renderer_->record_picture(slot.cmd, image, captures.png ? to_copy : to_panel, info, true);
   if (captures.png) captures.png->record(slot.cmd);  // then on to the panel's pass
   imgui_->record(slot.cmd, index);                    // leaves the image in PRESENT_SRC_KHR
+  if (captures.window) captures.window->record(slot.cmd);
   VK_CHECK(vkEndCommandBuffer(slot.cmd));
   for (const std::string& e : renderer_->take_errors()) {
     error_ = "renderer: " + e;
@@ -433,7 +446,13 @@ void run(const Options& o) {
     if (io::image_kind(o.exr) != "exr") throw InputError("--exr " + o.exr + ": must be an .exr file");
     io::check_writable(o.exr);
   }
-  if ((!o.screenshot.empty() || !o.exr.empty() || o.resize_test) && !options.frames) options.frames = 1;
+  if (!o.window_screenshot.empty()) {
+    if (io::image_kind(o.window_screenshot) != "png")
+      throw InputError("--window-screenshot " + o.window_screenshot + ": must be a .png file");
+    io::check_writable(o.window_screenshot);
+  }
+  if ((!o.screenshot.empty() || !o.exr.empty() || !o.window_screenshot.empty() || o.resize_test) && !options.frames)
+    options.frames = 1;
   if (!o.set.empty() && options.frames && o.set_after >= options.frames)
     throw InputError("--set-after " + std::to_string(o.set_after) + ": must be below --frames (" +
                      std::to_string(options.frames) + ")");

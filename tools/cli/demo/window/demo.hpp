@@ -13,6 +13,7 @@ struct Options {
   uint32_t frames = 0;            // run this many frames, then exit; 0: until Esc or the window closes
   std::string screenshot;         // write a PNG of the last frame (tone-mapped, without the panel), then exit
   std::string exr;                // write an EXR of the last frame's linear radiance, then exit
+  std::string window_screenshot;  // write a PNG of the last frame as the window shows it (panel included), then exit
   bool resize_test = false;       // resize the window a few times while running
   bool validation = false;        // also MORGANA_VALIDATION=1: fail on any validation message
   bool hide_panel = false;        // start with the panel hidden (H shows it)

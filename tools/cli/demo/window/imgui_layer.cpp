@@ -33,8 +33,9 @@ VkRenderPass create_render_pass(Context& ctx, VkFormat format) {
   subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
   subpass.colorAttachmentCount = 1;
   subpass.pColorAttachments = &ref;
-  // After morgana's barrier to COLOR_ATTACHMENT_OUTPUT (or the screenshot's), which this chains with; the present
-  // waits on a semaphore signalled after all commands, so the exit needs no more than the implicit dependency.
+  // After morgana's barrier to COLOR_ATTACHMENT_OUTPUT (or the screenshot's), which this chains with. On exit, the
+  // panel's writes are made visible to a window screenshot's copy; the present waits on a semaphore signalled
+  // after all commands.
   VkSubpassDependency after_frame{};
   after_frame.srcSubpass = VK_SUBPASS_EXTERNAL;
   after_frame.dstSubpass = 0;
@@ -42,13 +43,21 @@ VkRenderPass create_render_pass(Context& ctx, VkFormat format) {
   after_frame.dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
   after_frame.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
   after_frame.dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+  VkSubpassDependency to_copy{};
+  to_copy.srcSubpass = 0;
+  to_copy.dstSubpass = VK_SUBPASS_EXTERNAL;
+  to_copy.srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+  to_copy.dstStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT;
+  to_copy.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+  to_copy.dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+  const VkSubpassDependency dependencies[] = {after_frame, to_copy};
   VkRenderPassCreateInfo info{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
   info.attachmentCount = 1;
   info.pAttachments = &color;
   info.subpassCount = 1;
   info.pSubpasses = &subpass;
-  info.dependencyCount = 1;
-  info.pDependencies = &after_frame;
+  info.dependencyCount = 2;
+  info.pDependencies = dependencies;
   VkRenderPass pass = VK_NULL_HANDLE;
   VK_CHECK(vkCreateRenderPass(ctx.device(), &info, ctx.allocator(), &pass));
   return pass;

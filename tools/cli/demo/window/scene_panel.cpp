@@ -149,7 +149,7 @@ PanelActions draw_scene_panel(const PanelInput& in) {
     if (std::optional<SceneEdit> e = widget(f, copy)) actions.edits.push_back(std::move(*e));
     ImGui::PopID();
   };
-  ImGui::PushItemWidth(-150.0f);
+  ImGui::PushItemWidth(-175.0f);  // room for the longest key
   if (ImGui::CollapsingHeader("picture")) {
     for (const scene::SceneField& f : scene::scene_schema())
       if (f.key.find('.') == std::string_view::npos) add(f);

@@ -9,8 +9,8 @@
 
 namespace morgana::demo {
 
-Screenshot::Screenshot(Context& ctx, const ImageRef& image, std::string path)
-    : ctx_(ctx), image_(image), path_(std::move(path)) {
+Screenshot::Screenshot(Context& ctx, const ImageRef& image, std::string path, Of of)
+    : ctx_(ctx), image_(image), path_(std::move(path)), of_(of) {
   if (image.format != VK_FORMAT_B8G8R8A8_SRGB && image.format != VK_FORMAT_R8G8B8A8_SRGB &&
       image.format != VK_FORMAT_B8G8R8A8_UNORM && image.format != VK_FORMAT_R8G8B8A8_UNORM)
     throw Error("screenshot: the swapchain format is not 8-bit RGBA/BGRA");
@@ -41,6 +41,16 @@ void copy_to_host(VkCommandBuffer cmd, const ImageRef& image, const Buffer& pixe
 }
 
 void Screenshot::record(VkCommandBuffer cmd) {
+  if (of_ == Of::window) {
+    // After the panel's render pass, whose exit dependency makes its writes visible to transfer reads.
+    image_barrier(cmd, image_.image, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT,
+                  VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+    copy_to_host(cmd, image_, pixels_);
+    // Reads need no availability operation: presentation waits on the frame's semaphore.
+    image_barrier(cmd, image_.image, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_NONE,
+                  VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
+    return;
+  }
   copy_to_host(cmd, image_, pixels_);
   // The panel's pass draws over the image after the copy has read it (write after read: no access to make
   // available, only the order).

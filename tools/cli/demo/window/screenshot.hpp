@@ -1,8 +1,9 @@
 #pragma once
-// A copy of a swapchain image on its way to a PNG: the tone-mapped frame, before the panel is drawn over it.
-// morgana leaves the image in TRANSFER_SRC_OPTIMAL; record() copies it into a host buffer and hands the image on
-// to the panel's render pass; save() writes the PNG once that frame's fence has signalled. The bytes are already
-// display-encoded (SRGB format, or the renderer's curve).
+// A copy of a swapchain image on its way to a PNG, written by save() once that frame's fence has signalled. The
+// bytes are already display-encoded (SRGB format, or the renderer's curve).
+// - Of::frame: the tone-mapped frame, before the panel is drawn over it. morgana leaves the image in
+//   TRANSFER_SRC_OPTIMAL; record() copies it and hands the image on to the panel's render pass.
+// - Of::window: what the window shows, panel included, after the panel's render pass (PRESENT_SRC_KHR, back to it).
 #include <vulkan/vulkan.h>
 
 #include <string>
@@ -13,12 +14,13 @@ namespace morgana::demo {
 
 class Screenshot {
  public:
-  Screenshot(Context& ctx, const ImageRef& image, std::string path);
+  enum class Of { frame, window };
+  Screenshot(Context& ctx, const ImageRef& image, std::string path, Of of = Of::frame);
   ~Screenshot();
   Screenshot(const Screenshot&) = delete;
   Screenshot& operator=(const Screenshot&) = delete;
 
-  void record(VkCommandBuffer cmd);  // image: TRANSFER_SRC_OPTIMAL -> COLOR_ATTACHMENT_OPTIMAL
+  void record(VkCommandBuffer cmd);
   void save() const;                 // after the frame completed
   const std::string& path() const { return path_; }
 
@@ -26,6 +28,7 @@ class Screenshot {
   Context& ctx_;
   ImageRef image_;
   std::string path_;
+  Of of_;
   Buffer pixels_;
 };
 
