@@ -46,7 +46,7 @@ morgana_demo_test(resize "" --frames 10 --resize-test)
 morgana_demo_test(first_frame "--compare-scene;default;--exr;${out}/first_frame.exr" --frames 1 --exr ${out}/first_frame.exr)
 
 # The panel is drawn over the frame in the window (the window screenshot differs from the tone-mapped one where the
-# panel is: 0.63 of the pixels at 320x180 on lavapipe, the check asks for 0.3), and not at all when hidden.
+# panel is: 0.89 of the pixels at 320x180 on lavapipe, the check asks for 0.3), and not at all when hidden.
 morgana_demo_test(panel_shown "--differs-from;${out}/panel_shown_window.png;0.3" --frames 3
                   --window-screenshot ${out}/panel_shown_window.png)
 morgana_demo_test(panel_hidden "--matches;${out}/panel_hidden_window.png" --frames 3 --hide-panel
