@@ -76,6 +76,7 @@ TEST(DemoControls, AutoExposureTogglesAndOtherKeysLeaveTheScene) {
   EXPECT_TRUE(s.tonemap.auto_exposure);
   const scene::Scene before = s;
   EXPECT_TRUE(apply({Key::screenshot}, s).empty());
+  EXPECT_TRUE(apply({Key::panel}, s).empty());  // the demo shows or hides its panel
   EXPECT_TRUE(apply({Key::quit}, s).empty());
   EXPECT_EQ(s.sun.elevation_deg, before.sun.elevation_deg);
   EXPECT_EQ(s.tonemap.op, before.tonemap.op);
