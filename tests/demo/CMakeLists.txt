@@ -12,6 +12,12 @@ add_test(NAME demo.no_display COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --
 set_tests_properties(demo.no_display PROPERTIES LABELS "unit;demo"
                      PASS_REGULAR_EXPRESSION "no display: .*use `morgana render --scene \\.\\.\\. --out file\\.png`")
 
+# A --set the scene table refuses fails before any window opens, naming the key and its range.
+add_test(NAME demo.set_refused COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY
+         $<TARGET_FILE:morgana_cli> demo --frames 1 --set sky.turbidity=11)
+set_tests_properties(demo.set_refused PROPERTIES LABELS "unit;demo"
+                     PASS_REGULAR_EXPRESSION "--set sky.turbidity=11: sky.turbidity: 11 is outside the allowed range \\[1, 10\\]")
+
 # The window tests run through xvfb.sh: under xvfb-run, or skipped (exit 77) with a message where it is missing.
 set(xvfb ${CMAKE_CURRENT_SOURCE_DIR}/xvfb.sh)
 add_executable(morgana_demo_png_check png_check.cpp)

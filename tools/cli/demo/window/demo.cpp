@@ -71,8 +71,7 @@ class Demo {
   ~Demo() {
     try {
       wait_all();
-      renderer_->finish(frame_);
-      renderer_.reset();
+      renderer_->finish(frame_);  // frames_completed(all), then the Renderer is destroyed
       VK_CHECK(vkDeviceWaitIdle(ctx_.device()));  // presentation may still hold the swapchain's semaphores
     } catch (const std::exception& e) {
       std::cerr << "demo teardown: " << e.what() << "\n";
@@ -319,8 +318,8 @@ bool Demo::draw_frame(const std::string& png_path, const std::string& exr_path) 
   // The panel, and the edits of its widgets (or --set's) applied to this frame.
   imgui_->begin_frame();
   const std::string frame_time = frame_time_.empty() ? total_stats_.interval_summary() : frame_time_;
-  const PanelActions actions =
-      panel_visible_ ? draw_scene_panel({scene_, timings_, frame_time, error_}) : PanelActions{};
+  const scene::Scene shown = framed(scene_, swapchain_.extent);  // the panel shows this frame's time and size
+  const PanelActions actions = panel_visible_ ? draw_scene_panel({shown, timings_, frame_time, error_}) : PanelActions{};
   if (frame_ == options_.set_after)
     for (const SceneEdit& edit : scripted_edits_) edit_scene(edit);
   for (const SceneEdit& edit : actions.edits) edit_scene(edit);
@@ -437,7 +436,16 @@ void run(const Options& o) {
     scene.height = o.height;
   }
   Options options = o;
-  for (const std::string& text : o.set) parse_edit(text);  // a malformed --set fails before the window opens
+  // A --set the scene table refuses fails before the window opens; what only the renderer can judge (a profile
+  // file, the compensation range with auto exposure) is refused in the panel, as a widget's edit would be.
+  scene::Scene probe = scene;
+  for (const std::string& text : o.set) {
+    try {
+      apply_edit(probe, parse_edit(text));
+    } catch (const InputError& e) {
+      throw InputError("--set " + text + ": " + e.what());
+    }
+  }
   if (!o.screenshot.empty()) {
     if (io::image_kind(o.screenshot) != "png") throw InputError("--screenshot " + o.screenshot + ": must be a .png file");
     io::check_writable(o.screenshot);
