@@ -140,7 +140,11 @@ PanelActions draw_scene_panel(const PanelInput& in) {
   actions.exr = ImGui::Button("Capture EXR");
   ImGui::SameLine();
   actions.hide = ImGui::Button("Hide");
-  if (!in.error.empty()) ImGui::TextColored({1.0f, 0.4f, 0.3f, 1.0f}, "%s", in.error.c_str());
+  if (!in.error.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4{1.0f, 0.4f, 0.3f, 1.0f});
+    ImGui::TextWrapped("%s", in.error.c_str());
+    ImGui::PopStyleColor();
+  }
   if (ImGui::CollapsingHeader("GPU times", ImGuiTreeNodeFlags_DefaultOpen)) timings_table(in.timings);
 
   scene::Scene copy = in.scene;  // the widgets edit a copy; the demo applies their edits
