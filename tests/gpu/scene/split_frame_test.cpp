@@ -268,8 +268,10 @@ TEST_F(SplitFrameTest, TheRenderersLightingIsTheFramesLight) {
   const morgana::scene::FrameLighting reference = morgana::scene::frame_lighting(scene());
   EXPECT_TRUE(frame.sun.visible);
   for (int c = 0; c < 3; ++c) {
-    // The frame's box has the sun pass's pixel margin: another quadrature grid over the same images.
-    EXPECT_NEAR(frame.sun.irradiance[c], reference.sun.irradiance[c], 0.01 * reference.sun.irradiance[c]);
+    // The frame's box is the sun pass's (a pixel's margin): another quadrature grid over the same images, and a
+    // low sun's faint blue comes from the band images at the box's edge. Within 1% of the brightest channel.
+    const double brightest = std::max({reference.sun.irradiance.r, reference.sun.irradiance.g, reference.sun.irradiance.b});
+    EXPECT_NEAR(frame.sun.irradiance[c], reference.sun.irradiance[c], 0.01 * brightest);
     EXPECT_NEAR(frame.sun.direction[c], reference.sun.direction[c], 1e-12);
     EXPECT_NEAR(frame.sky.up_irradiance[c], reference.sky.up_irradiance[c], 1e-12 * reference.sky.up_irradiance[c]);
   }
