@@ -26,11 +26,11 @@ std::vector<glm::dvec3> normals() {
           world(kSunAzimuth + kPi, 45 * kDegree)};
 }
 
-// E(n) = integral of L max(n . w, 0) over the sphere: midpoint rule, 0.25 deg x 0.5 deg. Below the horizon 0, or
+// E(n) = integral of L max(n . w, 0) over the sphere: midpoint rule, 0.5 deg x 1 deg (4x finer changes no bound). Below the horizon 0, or
 // with the sea the flat sea's mean radiance of Sh9Below (Schlick's Fresnel written out here).
 std::vector<glm::dvec3> brute_force_irradiance(const CookedSky& sky, const std::vector<glm::dvec3>& ns,
                                                const Sh9Below& below, glm::dvec3* sea_radiance = nullptr) {
-  constexpr int zenith = 360, azimuth = 720;
+  constexpr int zenith = 180, azimuth = 360;
   const double d_theta = 0.5 * kPi / zenith, d_phi = 2 * kPi / azimuth;
   std::vector<glm::dvec3> e(ns.size(), glm::dvec3(0.0));
   glm::dvec3 up(0.0), reflected(0.0);
