@@ -1,5 +1,6 @@
 #include "morgana/scene/renderer.hpp"
 
+#include <functional>
 #include <iostream>
 
 #include "frame_graph.hpp"
@@ -38,8 +39,14 @@ struct Renderer::Impl {
     else
       std::cerr << "morgana: " << message << "\n";
   }
+  // Reports `message` and records instead the graph `clear` builds and binds: defined images in the layouts the
+  // host asked for.
+  void skip(VkCommandBuffer cmd, const std::string& message, const std::function<void(graph::Graph&)>& clear);
   void skip(VkCommandBuffer cmd, const FrameTarget& target, const std::string& message);
   void skip_scene(VkCommandBuffer cmd, const SceneTarget& target, const std::string& message);
+  // Records the scene's (or the whole frame's) plan with its per-slot timer.
+  void record_view(VkCommandBuffer cmd, const graph::Graph& g, const graph::Plan& plan, const FrameInfo& frame,
+                   bool time);
   // Checks the frame against the frames in flight and starts it; the refraction table of the eye height.
   std::shared_ptr<const atmosphere::RefractionTable> begin_view(const FrameInfo& frame, double eye_height_m);
   // Records the compiled graph; a failure part-way goes to on_error.
@@ -131,15 +138,25 @@ graph::ImageHandle import_display_source(graph::Graph& g, const DisplaySource& s
 }
 }  // namespace
 
-void Renderer::Impl::skip_scene(VkCommandBuffer cmd, const SceneTarget& target, const std::string& message) {
+void Renderer::Impl::skip(VkCommandBuffer cmd, const std::string& message,
+                          const std::function<void(graph::Graph&)>& clear) {
   error(message);
   report = {};
   report.skipped = true;
   report.error = message;
   try {
-    // Defined images in the layouts the host asked for: black colour, depth at the far value (when it matches the
-    // colour image; a mismatched one is what the error is about).
     graph::Graph g;
+    clear(g);
+    executor.execute(cmd, g, g.compile());
+  } catch (const std::exception& e) {
+    error(std::string("the skipped frame could not be cleared: ") + e.what());
+  }
+}
+
+void Renderer::Impl::skip_scene(VkCommandBuffer cmd, const SceneTarget& target, const std::string& message) {
+  // Black colour, depth at the far value (when it matches the colour image; a mismatched one is what the error is
+  // about).
+  skip(cmd, message, [&](graph::Graph& g) {
     const SceneImages images = import_scene_target(g, target);
     const bool reversed = target.camera && target.camera->reversed_z;
     const bool depth_matches = target.depth.extent.width == target.hdr.extent.width &&
@@ -158,23 +175,14 @@ void Renderer::Impl::skip_scene(VkCommandBuffer cmd, const SceneTarget& target, 
                                  &far_value);
                  vkCmdEndRendering(recording(pc).cmd);
                });
-    const graph::Plan plan = g.compile();
     executor.bind(images.hdr, target.hdr);
     executor.bind(images.depth, target.depth);
-    executor.execute(cmd, g, plan);
-  } catch (const std::exception& e) {
-    error(std::string("the skipped frame could not be cleared: ") + e.what());
-  }
+  });
 }
 
 void Renderer::Impl::skip(VkCommandBuffer cmd, const FrameTarget& target, const std::string& message) {
-  error(message);
-  report = {};
-  report.skipped = true;
-  report.error = message;
-  try {
-    // A defined picture in the layout the host asked for: black.
-    graph::Graph g;
+  // A black picture.
+  skip(cmd, message, [&](graph::Graph& g) {
     graph::ImageHandle output = import_target(g, target);
     g.add_pass("skipped frame", graph::PassKind::Graphics,
                [&](graph::PassBuilder& b) { output = b.write(output, graph::Use::ColorAttachment); },
@@ -183,12 +191,17 @@ void Renderer::Impl::skip(VkCommandBuffer cmd, const FrameTarget& target, const 
                  begin_rendering(recording(pc).cmd, image(pc, output), black);
                  vkCmdEndRendering(recording(pc).cmd);
                });
-    const graph::Plan plan = g.compile();
     executor.bind(output, target.image);
-    executor.execute(cmd, g, plan);
-  } catch (const std::exception& e) {
-    error(std::string("the skipped frame could not be cleared: ") + e.what());
-  }
+  });
+}
+
+void Renderer::Impl::record_view(VkCommandBuffer cmd, const graph::Graph& g, const graph::Plan& plan,
+                                 const FrameInfo& frame, bool time) {
+  const size_t slot = frame.index % timers.size();
+  timed_frame[slot] = frame.index;
+  report_frame = frame.index;
+  report_timed = time;
+  execute(cmd, g, plan, time ? timers[slot].get() : nullptr);
 }
 
 void Renderer::record(VkCommandBuffer cmd, const FrameTarget& target, const FrameInfo& frame, bool time) {
@@ -212,11 +225,7 @@ void Renderer::record(VkCommandBuffer cmd, const FrameTarget& target, const Fram
     m.ctx.frames().mark_recorded();
     return;
   }
-  const size_t slot = frame.index % m.timers.size();
-  m.timed_frame[slot] = frame.index;
-  m.report_frame = frame.index;
-  m.report_timed = time;
-  m.execute(cmd, g, plan, time ? m.timers[slot].get() : nullptr);
+  m.record_view(cmd, g, plan, frame, time);
 }
 
 void Renderer::record_scene(VkCommandBuffer cmd, const SceneTarget& target, const FrameInfo& frame, bool time) {
@@ -241,11 +250,7 @@ void Renderer::record_scene(VkCommandBuffer cmd, const SceneTarget& target, cons
     m.ctx.frames().mark_recorded();
     return;
   }
-  const size_t slot = frame.index % m.timers.size();
-  m.timed_frame[slot] = frame.index;
-  m.report_frame = frame.index;
-  m.report_timed = time;
-  m.execute(cmd, g, plan, time ? m.timers[slot].get() : nullptr);
+  m.record_view(cmd, g, plan, frame, time);
 }
 
 void Renderer::record_display(VkCommandBuffer cmd, const DisplaySource& source, const FrameTarget& target,
