@@ -25,7 +25,7 @@ struct MORGANA_API Camera {
   uint32_t height_px = 720;
   glm::dvec2 principal_ndc{0.0};  // where the view axis meets the image (NDC, y down): an off-centre projection
   glm::dvec2 jitter_px{0.0};      // sub-pixel offset of the image content (x right, y down), e.g. a TAA sequence
-  // The depth buffer's convention, as the host's projection: z_ndc = depth_scale + depth_offset / view depth.
+  // The depth buffer's convention, as the host's projection (depth_projection(): z_ndc = A + B / view depth).
   double near_m = 0.05;
   double far_m = 0.0;      // 0: infinite far plane
   bool reversed_z = false;  // near -> 1, far -> 0 (compare GREATER)

@@ -48,7 +48,7 @@ struct FrameTarget {
 // reversed-Z): the sea's depth, the far value elsewhere, so host geometry drawn with the same matrices and a
 // depth test is hidden where the sea is in front of it (its submerged part) and covers sky and sea elsewhere.
 struct SceneTarget {
-  ImageRef hdr;    // VK_FORMAT_R16G16B16A16_SFLOAT, usage COLOR_ATTACHMENT | SAMPLED (| STORAGE not needed)
+  ImageRef hdr;    // VK_FORMAT_R16G16B16A16_SFLOAT, usage COLOR_ATTACHMENT | SAMPLED
   ImageRef depth;  // VK_FORMAT_D32_SFLOAT, usage DEPTH_STENCIL_ATTACHMENT (| SAMPLED to read it), the same size
   VkImageLayout hdr_layout_before = VK_IMAGE_LAYOUT_UNDEFINED;    // previous contents are overwritten
   VkImageLayout depth_layout_before = VK_IMAGE_LAYOUT_UNDEFINED;
