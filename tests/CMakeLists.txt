@@ -24,6 +24,7 @@ function(morgana_test_dirs kind label)
     target_link_libraries(${exe} PRIVATE morgana_test_support GTest::gtest GTest::gtest_main)
     target_compile_options(${exe} PRIVATE ${MORGANA_WARNINGS})
     gtest_discover_tests(${exe} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
+    add_dependencies(morgana_${label}_tests ${exe})
   endforeach()
 endfunction()
 
@@ -36,6 +37,10 @@ target_compile_definitions(morgana_test_support PRIVATE
   MORGANA_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(morgana_test_support PUBLIC morgana::morgana morgana_testkit morgana_image_io GTest::gtest)
 
+# morgana_<label>_tests builds one kind alone (the sanitizer run builds only the unit tests: tools/test.sh).
+foreach(label unit gpu reliability)
+  add_custom_target(morgana_${label}_tests)
+endforeach()
 morgana_test_dirs(unit unit)
 morgana_test_dirs(gpu gpu)
 # The long soak (10 000 frames in flight with random scene changes): `ctest -L soak`, outside the default run.

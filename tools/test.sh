@@ -10,6 +10,7 @@ cmake --preset default
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs" --timeout 600 -LE soak  # soak: `ctest -L soak`
 
+# The sanitizer run covers the CPU code (the unit tests): only they are built there (not the CLI, the GPU tests).
 cmake --preset asan
-cmake --build build-asan -j"$jobs"
+cmake --build build-asan -j"$jobs" --target morgana_unit_tests
 ctest --preset asan -j"$jobs" --timeout 600

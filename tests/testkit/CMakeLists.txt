@@ -20,7 +20,8 @@ add_library(morgana_testkit STATIC
   src/wave_statistics.cpp
   src/gpu_wave_field.cpp
   src/fft_benchmark.cpp
-  src/host_box.cpp)
+  src/host_box.cpp
+  src/reference_pass.cpp)
 target_include_directories(morgana_testkit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # The preview and the wave-field reference use the ocean module's own uniform block and shared-formula wrapper.
 target_include_directories(morgana_testkit PRIVATE ${PROJECT_SOURCE_DIR}/modules/ocean/src)
@@ -35,4 +36,5 @@ morgana_add_shaders(morgana_testkit
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/smoke/smoke_pattern.comp
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/smoke/smoke_composite.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/host/host_box.vert
-  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/host/host_box.frag)
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/host/host_box.frag
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/reference/reference_pass.frag)

@@ -56,8 +56,26 @@ void write_png(const std::string& path, const Image8& image) {
   write(path, image.width, image.height, OIIO::TypeDesc::UINT8, image.rgba.data());
 }
 
-void write_exr(const std::string& path, const ImageF& image) {
-  write(path, image.width, image.height, OIIO::TypeDesc::HALF, image.rgba.data());
+void write_exr(const std::string& path, const ImageF& image, const std::vector<Channel>& extra) {
+  if (extra.empty()) return write(path, image.width, image.height, OIIO::TypeDesc::HALF, image.rgba.data());
+  check_writable(path);
+  const size_t pixels = size_t(image.width) * image.height, channels = 4 + extra.size();
+  OIIO::ImageSpec spec(int(image.width), int(image.height), int(channels), OIIO::TypeDesc::HALF);
+  spec.channelformats.assign(channels, OIIO::TypeDesc::HALF);
+  std::vector<float> interleaved(pixels * channels);
+  for (size_t i = 0; i < pixels; ++i)
+    for (size_t c = 0; c < 4; ++c) interleaved[i * channels + c] = image.rgba[4 * i + c];
+  for (size_t e = 0; e < extra.size(); ++e) {
+    if (extra[e].values.size() != pixels) throw Error("write_exr: channel " + extra[e].name + " has the wrong size");
+    spec.channelnames[4 + e] = extra[e].name;
+    spec.channelformats[4 + e] = OIIO::TypeDesc::FLOAT;  // distances in metres overflow a half
+    for (size_t i = 0; i < pixels; ++i) interleaved[i * channels + 4 + e] = extra[e].values[i];
+  }
+  spec.attribute("compression", "zip");
+  auto out = OIIO::ImageOutput::create(path);
+  if (!out) throw InputError("cannot write " + path + ": " + OIIO::geterror());
+  if (!out->open(path, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, interleaved.data()) || !out->close())
+    throw InputError("cannot write " + path + ": " + out->geterror());
 }
 
 namespace {
@@ -89,6 +107,18 @@ ImageF read_exr(const std::string& path) {
   ImageF image;
   image.rgba = read_rgba<float>(path, OIIO::TypeDesc::FLOAT, 1.0f, image.width, image.height);
   return image;
+}
+
+std::vector<float> read_exr_channel(const std::string& path, const std::string& name) {
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) throw InputError("cannot read " + path + ": " + OIIO::geterror());
+  const OIIO::ImageSpec& spec = in->spec();
+  const int channel = spec.channelindex(name);
+  if (channel < 0) throw InputError(path + ": no channel " + name);
+  std::vector<float> values(size_t(spec.width) * spec.height);
+  if (!in->read_image(0, 0, channel, channel + 1, OIIO::TypeDesc::FLOAT, values.data()))
+    throw InputError("cannot read " + path + ": " + in->geterror());
+  return values;
 }
 
 }  // namespace morgana::io

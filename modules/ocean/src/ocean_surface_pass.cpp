@@ -26,18 +26,24 @@ constexpr VkDescriptorType kBindings[] = {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_
 }  // namespace
 
 OceanSurfacePass::OceanSurfacePass(Context& ctx) : ctx_(ctx) {
+  field_sampler_ = create_sampler(ctx, VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_REPEAT);
+  table_sampler_ = create_sampler(ctx, VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE);
+}
+
+// Each shading's pipeline is made when first asked for: a scene that never shades per pixel never compiles that
+// shader (on lavapipe ~100 s without Mesa's shader cache).
+const Pipeline& OceanSurfacePass::prepare(bool per_pixel_shading) {
+  Pipeline& pipeline = per_pixel_shading ? per_pixel_ : per_vertex_;
+  if (pipeline.pipeline != VK_NULL_HANDLE) return pipeline;
   GraphicsPipelineInfo info;
-  info.vertex = spirv(morgana_spirv_ocean_surface_vert);
-  info.fragment = spirv(morgana_spirv_ocean_surface_frag);
+  info.vertex = per_pixel_shading ? spirv(morgana_spirv_ocean_surface_vert) : spirv(morgana_spirv_ocean_surface_gouraud_vert);
+  info.fragment =
+      per_pixel_shading ? spirv(morgana_spirv_ocean_surface_frag) : spirv(morgana_spirv_ocean_surface_gouraud_frag);
   info.bindings = kBindings;
   info.color_format = kSurfaceColorFormat;
   info.depth_format = kSurfaceDepthFormat;
-  per_pixel_ = create_graphics_pipeline(ctx, info);
-  info.vertex = spirv(morgana_spirv_ocean_surface_gouraud_vert);
-  info.fragment = spirv(morgana_spirv_ocean_surface_gouraud_frag);
-  per_vertex_ = create_graphics_pipeline(ctx, info);
-  field_sampler_ = create_sampler(ctx, VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_REPEAT);
-  table_sampler_ = create_sampler(ctx, VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE);
+  pipeline = create_graphics_pipeline(ctx_, info);
+  return pipeline;
 }
 
 OceanSurfacePass::~OceanSurfacePass() {
@@ -119,7 +125,7 @@ SurfaceOutputs OceanSurfacePass::add(graph::Graph& g, Executor& executor, const 
         out.depth = b.write(depth, Use::DepthAttachment);
       },
       [this, u, indices, field, sky_texture, sky_sampler, refraction_table, hdr_target, depth, index_count,
-       pipeline = frame.per_pixel_shading ? &per_pixel_ : &per_vertex_, reversed = frame.reversed_z,
+       pipeline = &prepare(frame.per_pixel_shading), reversed = frame.reversed_z,
        load = frame.depth_holds_host_geometry](const PassContext& pc) {
         const VkCommandBuffer cmd = recording(pc).cmd;
         const ImageRef& depth_image = image(pc, depth);

@@ -1,6 +1,6 @@
 // The built-in scenes, as JSON so they pass through the same parser and checks as users' files.
 // Mirages are arcminutes tall: the mirage scenes use a telephoto field of view (1 px ≈ 0.1-0.3').
-// `default` is sized for 30 fps at 1280x720 on lavapipe: a 128² FFT with 2 cascades and 10 px grid cells.
+// The quality settings (wave field, grid, shading) are left to the `quality` preset (quality.hpp).
 #include <map>
 
 #include "morgana/engine/error.hpp"
@@ -15,8 +15,7 @@ const std::map<std::string, const char*>& builtins() {
         "sun": {"elevation_deg": -0.45, "azimuth_deg": 270},
         "sky": {"turbidity": 3, "albedo": 0.1},
         "atmosphere": {"profile": "standard"},
-        "ocean": {"wind_speed_mps": 7, "wind_direction_deg": 250, "fetch_km": 50, "fft_size": 128, "cascades": 2,
-                  "grid_cell_px": 10},
+        "ocean": {"wind_speed_mps": 7, "wind_direction_deg": 250, "fetch_km": 50},
         "camera": {"height_m": 10, "yaw_deg": 270, "pitch_deg": 2, "fov_deg": 20},
         "tonemap": {"ev": 1.0}})"},
       {"noon", R"({"name": "noon",

@@ -50,6 +50,12 @@ tonemap::Settings frame_tonemap_settings(const Scene& scene, double sun_true_ele
   return s;
 }
 
+sun::SkyShading sky_shading(const std::string& name) {
+  if (name == "dome") return sun::SkyShading::dome;
+  if (name == "per-pixel") return sun::SkyShading::per_pixel;
+  return sun::SkyShading::automatic;
+}
+
 }  // namespace
 
 FrameModules::FrameModules(Context& c)
@@ -60,9 +66,21 @@ void validate(const Scene& s) {
   tonemap::validate(tonemap_settings(s.tonemap));
   if (s.ocean.spectrum != "jonswap" && s.ocean.spectrum != "pm")
     throw InputError("ocean.spectrum = \"" + s.ocean.spectrum + "\" is not one of jonswap, pm");
-  if (s.ocean.fft_size < 64 || s.ocean.fft_size > 512 || (s.ocean.fft_size & (s.ocean.fft_size - 1)))
-    throw InputError("ocean.fft_size = " + std::to_string(s.ocean.fft_size) + " is not one of 64, 128, 256, 512");
 }
+
+namespace {
+// Eyes among the crests (lower than Hs/2) would look at the sea from inside the waves, which the projected grid
+// does not handle.
+void require_eye_above_waves(const PreparedScene& prepared, double eye_height_m, const std::string& name) {
+  const double lowest = 0.5 * prepared.significant_wave_height_m;
+  if (eye_height_m < lowest)
+    throw InputError(name + ": " + std::to_string(eye_height_m) + " m is below half the significant wave height (Hs " +
+                     std::to_string(prepared.significant_wave_height_m) + " m at ocean.wind_speed_mps " +
+                     std::to_string(prepared.wave_spectrum.wind_speed_mps) +
+                     "): views among the crests are not handled; the eye must be at least " + std::to_string(lowest) +
+                     " m above the mean sea");
+}
+}  // namespace
 
 PreparedScene prepare(const Scene& s, const PreparedScene* previous) {
   validate(s);
@@ -79,6 +97,15 @@ PreparedScene prepare(const Scene& s, const PreparedScene* previous) {
   prepared.profile.latitude_deg = s.sun.date_utc ? s.sun.latitude_deg : s.atmosphere.latitude_deg;
   prepared.table_settings = {};
   if (!s.atmosphere.bands_nm.empty()) prepared.table_settings.bands_nm = s.atmosphere.bands_nm;
+  ocean::SpectrumParams spectrum = wave_spectrum(s.ocean);
+  if (!s.ocean.enabled) spectrum.wind_speed_mps = 0.0;
+  const bool same_sea = previous && previous->wave_spectrum.kind == spectrum.kind &&
+                        previous->wave_spectrum.wind_speed_mps == spectrum.wind_speed_mps &&
+                        previous->wave_spectrum.fetch_km == spectrum.fetch_km;
+  prepared.significant_wave_height_m = same_sea ? previous->significant_wave_height_m
+                                                : ocean::Spectrum(spectrum).significant_wave_height_m();
+  prepared.wave_spectrum = spectrum;
+  require_eye_above_waves(prepared, s.camera.height_m, "camera.height_m");
   return prepared;
 }
 
@@ -112,7 +139,8 @@ SunPosition sun_position(const Scene& s) {
   return {glm::radians(std::clamp(degrees, -18.0, 90.0)), glm::radians(s.sun.azimuth_deg)};
 }
 
-morgana::Camera view_camera(const Scene& scene, VkExtent2D extent, const std::optional<morgana::Camera>& host) {
+morgana::Camera view_camera(const Scene& scene, const PreparedScene& prepared, VkExtent2D extent,
+                            const std::optional<morgana::Camera>& host) {
   if (!host) {
     Scene framed = scene;
     framed.width = extent.width;
@@ -126,6 +154,7 @@ morgana::Camera view_camera(const Scene& scene, VkExtent2D extent, const std::op
                      std::to_string(extent.width) + "x" + std::to_string(extent.height) + " (" +
                      std::to_string(aspect) + ")");
   require_range("camera.position.z (m, eye above mean sea level)", camera.position.z, 0.5, 2000.0);
+  require_eye_above_waves(prepared, camera.position.z, "camera.position.z");
   require_range("camera.fov_y (rad)", camera.fov_y, glm::radians(0.1), glm::radians(120.0));
   require_range("camera.near_m", camera.near_m, 1e-4, 1e4);
   if (camera.far_m != 0.0) require_range("camera.far_m (0: infinite)", camera.far_m, camera.near_m * 1.001, 1e9);
@@ -152,7 +181,8 @@ SceneImages build_scene(graph::Graph& g, Executor& executor, FrameModules& m, co
   const graph::ImageHandle sky_texture = m.sky_texture.add(g, cooked);
   m.sky_texture.bind(executor);
   report.rebuilt_sky_texture = m.sky_texture.rewritten();
-  const sun::SunFrame sun_frame{camera.gpu(), sun_true.elevation, sun_true.azimuth, scene.sky.turbidity};
+  const sun::SunFrame sun_frame{camera.gpu(), sun_true.elevation, sun_true.azimuth, scene.sky.turbidity,
+                                sky_shading(scene.sky.shading)};
   images.hdr = m.sun.add(g, table_image, sky_texture, m.sky.sampler(), images.hdr, sun_frame);
 
   if (scene.ocean.enabled) {
@@ -168,6 +198,7 @@ SceneImages build_scene(graph::Graph& g, Executor& executor, FrameModules& m, co
     surface.sun = ocean::sun_light(scene.sky.turbidity, sun_true.elevation);
     surface.sky_irradiance = ocean::sky_irradiance(cooked);
     surface.grid_cell_px = scene.ocean.grid_cell_px;
+    surface.per_pixel_shading = scene.ocean.shading == "pixel";
     const ocean::SurfaceOutputs sea = m.surface.add(g, executor, waves, table_image, sky_texture, m.sky.sampler(),
                                                     *table, images.hdr, images.depth, surface);
     images.hdr = sea.hdr;

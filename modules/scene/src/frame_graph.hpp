@@ -46,6 +46,8 @@ struct PreparedScene {
   std::string profile_name;
   atmosphere::Profile profile;
   atmosphere::TableSettings table_settings;  // all but the observer height
+  ocean::SpectrumParams wave_spectrum;       // the sea's (0 m/s with no ocean)
+  double significant_wave_height_m = 0.0;    // its Hs: eyes lower than Hs/2 are among the crests (refused)
 };
 // validate() plus everything a scene names: the date, the profile (file or built-in, read unless `previous`
 // already holds it), the enums.
@@ -54,8 +56,6 @@ PreparedScene prepare(const Scene& scene, const PreparedScene* previous = nullpt
 // The host's target as a graph import.
 graph::ImageHandle import_target(graph::Graph& g, const FrameTarget& target);
 
-// The scene's camera in morgana's world frame.
-morgana::Camera scene_camera(const Scene& scene);
 // The sun's true (unrefracted) position at the scene's time, rad: from the date and place when given.
 struct SunPosition {
   double elevation, azimuth;
@@ -64,7 +64,9 @@ SunPosition sun_position(const Scene& scene);
 
 // The camera of one view: the host's (validated; its pixel height set to the target's) or the scene's at the
 // target's size.
-morgana::Camera view_camera(const Scene& scene, VkExtent2D extent, const std::optional<morgana::Camera>& host);
+// InputError for an eye lower than half the significant wave height above the mean sea.
+morgana::Camera view_camera(const Scene& scene, const PreparedScene& prepared, VkExtent2D extent,
+                            const std::optional<morgana::Camera>& host);
 
 // The scene half's images: linear HDR colour and depth (transients, or the host's imported).
 struct SceneImages {

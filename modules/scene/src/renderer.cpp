@@ -8,13 +8,15 @@
 #include "morgana/engine/executor.hpp"
 #include "morgana/engine/vk_check.hpp"
 #include "morgana/engine/vk_dispatch.hpp"
+#include "morgana/scene/quality.hpp"
 
 namespace morgana::scene {
 
 struct Renderer::Impl {
   Context& ctx;
   RendererOptions options;
-  Scene scene;
+  Scene given_scene;
+  Scene scene;  // given_scene with its quality preset applied: what is drawn
   std::optional<PreparedScene> prepared;
   Executor executor;
   FrameModules modules;
@@ -47,6 +49,10 @@ struct Renderer::Impl {
   // Records the scene's (or the whole frame's) plan with its per-slot timer.
   void record_view(VkCommandBuffer cmd, const graph::Graph& g, const graph::Plan& plan, const FrameInfo& frame,
                    bool time);
+  const PreparedScene& prepared_scene() const {
+    if (!prepared) throw InputError("Renderer: set_scene() before record()");
+    return *prepared;
+  }
   // Checks the frame against the frames in flight and starts it; the refraction table of the eye height.
   std::shared_ptr<const atmosphere::RefractionTable> begin_view(const FrameInfo& frame, double eye_height_m);
   // Records the compiled graph; a failure part-way goes to on_error.
@@ -56,7 +62,6 @@ struct Renderer::Impl {
 
 std::shared_ptr<const atmosphere::RefractionTable> Renderer::Impl::begin_view(const FrameInfo& frame,
                                                                              double eye_height_m) {
-  if (!prepared) throw InputError("Renderer: set_scene() before record()");
   if (frame.index >= frame.frames_completed + options.frames_in_flight)
     throw InputError("FrameInfo: frame " + std::to_string(frame.index) + " with " +
                      std::to_string(frame.frames_completed) + " completed is more than frames_in_flight (" +
@@ -93,13 +98,18 @@ Renderer::~Renderer() {
 }
 
 void Renderer::set_scene(const Scene& scene) {
-  PreparedScene prepared = prepare(scene, impl_->prepared ? &*impl_->prepared : nullptr);  // throws first
+  Scene drawn = with_quality(scene, scene_quality(scene, device_quality(impl_->ctx)));
+  PreparedScene prepared = prepare(drawn, impl_->prepared ? &*impl_->prepared : nullptr);  // throws first
   impl_->modules.tables.set_inputs(prepared.profile, prepared.table_settings);
-  impl_->scene = scene;
+  // The sea's shading pipeline is compiled here, not in the first record() that draws it.
+  if (drawn.ocean.enabled) impl_->modules.surface.prepare(drawn.ocean.shading == "pixel");
+  impl_->given_scene = scene;
+  impl_->scene = std::move(drawn);
   impl_->prepared = std::move(prepared);
 }
 
-const Scene& Renderer::scene() const { return impl_->scene; }
+const Scene& Renderer::scene() const { return impl_->given_scene; }
+const Scene& Renderer::drawn_scene() const { return impl_->scene; }
 
 namespace {
 void require_scene_target(const SceneTarget& t) {
@@ -209,7 +219,7 @@ void Renderer::record(VkCommandBuffer cmd, const FrameTarget& target, const Fram
   graph::Graph g;
   graph::Plan plan;
   try {
-    const morgana::Camera camera = view_camera(m.scene, target.image.extent, target.camera);
+    const morgana::Camera camera = view_camera(m.scene, m.prepared_scene(), target.image.extent, target.camera);
     const auto table = m.begin_view(frame, camera.position.z);
     m.last_camera = camera;
     const graph::ImageHandle output = import_target(g, target);
@@ -235,7 +245,7 @@ void Renderer::record_scene(VkCommandBuffer cmd, const SceneTarget& target, cons
   SceneImages images;
   try {
     require_scene_target(target);
-    const morgana::Camera camera = view_camera(m.scene, target.hdr.extent, target.camera);
+    const morgana::Camera camera = view_camera(m.scene, m.prepared_scene(), target.hdr.extent, target.camera);
     const auto table = m.begin_view(frame, camera.position.z);
     m.last_camera = camera;
     m.report = {};

@@ -15,18 +15,20 @@ Cells cells(const SceneField& field, Scene& defaults) {
       [&](auto* value) -> Cells {
         using T = std::remove_pointer_t<decltype(value)>;
         std::ostringstream d;
+        const std::string preset = field.zero_is_preset ? ", or 0 (preset)" : "";
         if constexpr (std::is_same_v<T, double>) {
           d << *value;
-          return {"number", d.str(), range_text(field)};
+          return {"number", d.str(), range_text(field) + preset};
         } else if constexpr (std::is_same_v<T, uint32_t> || std::is_same_v<T, uint64_t>) {
           return {"integer", std::to_string(*value),
-                  field.values.empty() ? range_text(field) : "one of " + choices_text(field)};
+                  (field.values.empty() ? range_text(field) : "one of " + choices_text(field)) + preset};
         } else if constexpr (std::is_same_v<T, bool>) {
           return {"boolean", *value ? "true" : "false", ""};
         } else if constexpr (std::is_same_v<T, std::string>) {
           return {"string", "\"" + *value + "\"", field.choices.empty() ? "" : "one of " + choices_text(field)};
         } else if constexpr (std::is_same_v<T, std::optional<std::string>>) {
-          return {"string", value->has_value() ? "\"" + **value + "\"" : "(none)", ""};
+          return {"string", value->has_value() ? "\"" + **value + "\"" : "(none)",
+                  field.choices.empty() ? "" : "one of " + choices_text(field)};
         } else {
           static_assert(std::is_same_v<T, std::vector<double>>);
           return {"list of numbers", value->empty() ? "(none)" : "", "1 to " + std::to_string(field.max_count) +

@@ -25,6 +25,11 @@ SceneField integer(std::string_view key, Ref ref, double min, double max, std::s
                    std::vector<double> values = {}) {
   return {.key = key, .ref = ref, .min = min, .max = max, .values = std::move(values), .doc = doc};
 }
+// A quality setting: 0 leaves it to the scene's quality preset.
+SceneField preset_number(SceneField field) {
+  field.zero_is_preset = true;
+  return field;
+}
 SceneField flag(std::string_view key, Ref ref, std::string_view doc) { return {.key = key, .ref = ref, .doc = doc}; }
 SceneField text(std::string_view key, Ref ref, std::string_view doc, std::vector<std::string> choices = {}) {
   return {.key = key, .ref = ref, .choices = std::move(choices), .doc = doc};
@@ -52,6 +57,11 @@ std::string joined(const std::vector<T>& items) {
 const std::vector<SceneField>& scene_schema() {
   static const std::vector<SceneField> table = {
       text("name", member<&Scene::name>, "Shown in reports and window titles."),
+      text("quality", member<&Scene::quality>,
+           "Quality preset for the settings marked \"preset\": auto (low on a CPU rasteriser, high on a GPU), low, "
+           "high, reference (docs/quality.md). Absent: the program's default (`morgana render`: high; the demo and "
+           "the library: auto); `--quality` on the command line beats it.",
+           {"auto", "low", "high", "reference"}),
       integer("width", member<&Scene::width>, 16, 8192, "Picture width in pixels."),
       integer("height", member<&Scene::height>, 16, 8192, "Picture height in pixels."),
       number("time_s", member<&Scene::time_s>, 0.0, 1e9, "s",
@@ -75,6 +85,10 @@ const std::vector<SceneField>& scene_schema() {
              "Hosek-Wilkie turbidity (the model's fitted range)."),
       number("sky.albedo", member<&Scene::sky, &Sky::albedo>, 0.0, 1.0, "",
              "Ground (sea) albedo of the Hosek-Wilkie model."),
+      text("sky.shading", member<&Scene::sky, &Sky::shading>,
+           "How the sky is looked up: per dome cell, per pixel, or automatic (the dome unless it has too many "
+           "cells); preset: the quality preset's.",
+           {"preset", "automatic", "dome", "per-pixel"}),
 
       text("atmosphere.profile", member<&Scene::atmosphere, &Atmosphere::profile>,
            "A built-in temperature profile name or the path of a profile JSON file."),
@@ -94,12 +108,17 @@ const std::vector<SceneField>& scene_schema() {
              "Direction the wind blows towards, clockwise from north."),
       number("ocean.fetch_km", member<&Scene::ocean, &Ocean::fetch_km>, 1.0, 10000.0, "km",
              "Distance the wind has blown over open water (JONSWAP)."),
-      integer("ocean.cascades", member<&Scene::ocean, &Ocean::cascades>, 1, 4, "Number of FFT wave cascades."),
-      integer("ocean.fft_size", member<&Scene::ocean, &Ocean::fft_size>, 64, 512, "FFT grid size per cascade.",
-              {64, 128, 256, 512}),
+      preset_number(integer("ocean.cascades", member<&Scene::ocean, &Ocean::cascades>, 1, 4,
+                            "Number of FFT wave cascades; 0: the quality preset's.")),
+      preset_number(integer("ocean.fft_size", member<&Scene::ocean, &Ocean::fft_size>, 64, 512,
+                            "FFT grid size per cascade; 0: the quality preset's.", {64, 128, 256, 512})),
       integer("ocean.seed", member<&Scene::ocean, &Ocean::seed>, 0, 4294967295.0, "Random seed of the wave field."),
-      number("ocean.grid_cell_px", member<&Scene::ocean, &Ocean::grid_cell_px>, 2.0, 64.0, "px",
-             "Projected-grid cell size on screen (a quality setting)."),
+      preset_number(number("ocean.grid_cell_px", member<&Scene::ocean, &Ocean::grid_cell_px>, 2.0, 64.0, "px",
+                           "Projected-grid cell size on screen; 0: the quality preset's.")),
+      text("ocean.shading", member<&Scene::ocean, &Ocean::shading>,
+           "Shade the sea per pixel (normals and BRDF from the slope and variance fields) or per grid vertex "
+           "(~25x cheaper); preset: the quality preset's.",
+           {"preset", "vertex", "pixel"}),
 
       number("camera.height_m", member<&Scene::camera, &Camera::height_m>, 0.5, 2000.0, "m",
              "Eye above mean sea level; also the observer height of the refraction table."),
@@ -162,10 +181,12 @@ std::string choices_text(const SceneField& field) {
 }
 
 std::string value_problem(const SceneField& field, double value) {
+  if (field.zero_is_preset && value == 0.0) return {};
+  const std::string preset = field.zero_is_preset ? " (or 0: the quality preset's)" : "";
   if (!(value >= field.min && value <= field.max))
-    return fmt(value) + " is outside the allowed range " + range_text(field);
+    return fmt(value) + " is outside the allowed range " + range_text(field) + preset;
   if (!field.values.empty() && std::find(field.values.begin(), field.values.end(), value) == field.values.end())
-    return "must be one of " + choices_text(field);
+    return "must be one of " + choices_text(field) + preset;
   return {};
 }
 
@@ -192,6 +213,8 @@ void validate_scene(const Scene& scene) {
             problem = value_problem(field, double(*value));
           } else if constexpr (std::is_same_v<T, std::string>) {
             problem = choice_problem(field, *value);
+          } else if constexpr (std::is_same_v<T, std::optional<std::string>>) {
+            if (*value) problem = choice_problem(field, **value);
           } else if constexpr (std::is_same_v<T, std::vector<double>>) {
             if (!value->empty()) problem = list_problem(field, value->size());  // empty: the default bands
             for (size_t i = 0; i < value->size() && problem.empty(); ++i)

@@ -32,12 +32,37 @@ class Frame : public morgana::test::GpuTest {
   }
 };
 
-TEST_F(Frame, EveryNamedSceneMatchesItsGolden) {
+// `auto` is `low` on lavapipe: the plain golden is the low preset's, the _high one the high preset's.
+TEST_F(Frame, EveryNamedSceneMatchesItsGoldenAtLowAndHigh) {
   for (const std::string& name : morgana::scene::builtin_names()) {
-    Renderer renderer(ctx);
-    const auto result = morgana::test::compare_golden("scene_" + name, render(renderer, morgana::scene::builtin_scene(name)));
-    EXPECT_TRUE(result.passed) << result.message;
+    for (const char* quality : {"auto", "high"}) {
+      Renderer renderer(ctx);
+      Scene s = morgana::scene::builtin_scene(name);
+      s.quality = quality;
+      const std::string golden = "scene_" + name + (s.quality == "high" ? "_high" : "");
+      const auto result = morgana::test::compare_golden(golden, render(renderer, s));
+      EXPECT_TRUE(result.passed) << result.message;
+      EXPECT_EQ(renderer.drawn_scene().quality, s.quality == "high" ? "high" : "low");
+    }
   }
+}
+
+TEST_F(Frame, ThePresetChoosesTheSeasShadingAndAnExplicitKeyBeatsIt) {
+  Renderer renderer(ctx);
+  Scene s = morgana::scene::builtin_scene("default");
+  const morgana::io::Image8 low = render(renderer, s, 64, 36);
+  EXPECT_EQ(renderer.drawn_scene().ocean.shading, "vertex");
+  EXPECT_EQ(renderer.drawn_scene().ocean.fft_size, 128u);
+  s.quality = "high";
+  const morgana::io::Image8 high = render(renderer, s, 64, 36);
+  EXPECT_EQ(renderer.drawn_scene().ocean.shading, "pixel");
+  EXPECT_EQ(renderer.drawn_scene().ocean.cascades, 4u);
+  EXPECT_TRUE(renderer.report().rebuilt_ocean_spectrum);  // 256² x 4 is a new wave field
+  EXPECT_NE(low.rgba, high.rgba);
+  s.ocean.fft_size = 64;  // given: beats high's 256
+  render(renderer, s, 64, 36);
+  EXPECT_EQ(renderer.drawn_scene().ocean.fft_size, 64u);
+  EXPECT_EQ(renderer.scene().ocean.cascades, 0u);  // as set: left to the preset
 }
 
 TEST_F(Frame, BothToneMappersOnTheDefaultScene) {

@@ -101,7 +101,7 @@ class SplitFrameTest : public morgana::test::GpuTest {
     EXPECT_FALSE(renderer.report().skipped) << renderer.report().error;
     SplitFrame f;
     const auto hdr_bytes = testkit::Readback::read_image(ctx, hdr.ref, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-    f.hdr = halves(hdr_bytes);
+    f.hdr = testkit::halves_to_floats(hdr_bytes);
     const auto depth_bytes = testkit::Readback::read_image(ctx, depth.ref, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL);
     f.depth.resize(depth_bytes.size() / 4);
     std::memcpy(f.depth.data(), depth_bytes.data(), depth_bytes.size());
@@ -110,20 +110,6 @@ class SplitFrameTest : public morgana::test::GpuTest {
     destroy(ctx, depth);
     destroy(ctx, hdr);
     return f;
-  }
-
-  static std::vector<float> halves(const std::vector<uint8_t>& bytes) {
-    std::vector<float> out(bytes.size() / 2);
-    for (size_t i = 0; i < out.size(); ++i) {
-      uint16_t h;
-      std::memcpy(&h, bytes.data() + 2 * i, 2);
-      const int exponent = (h >> 10) & 31, mantissa = h & 1023;
-      const float magnitude = exponent == 0 ? std::ldexp(float(mantissa), -24)
-                            : exponent == 31 ? INFINITY
-                                             : std::ldexp(float(mantissa | 1024), exponent - 25);
-      out[i] = (h & 0x8000) ? -magnitude : magnitude;
-    }
-    return out;
   }
 };
 

@@ -1,5 +1,7 @@
 #include "morgana/testkit/readback.hpp"
 
+#include <cstring>
+
 #include <glm/gtc/packing.hpp>
 
 #include "morgana/engine/error.hpp"
@@ -61,12 +63,17 @@ std::span<const std::uint8_t> Readback::bytes() const {
   return {static_cast<const std::uint8_t*>(host_.mapped), std::size_t(host_.size)};
 }
 
-std::vector<float> Readback::halves_as_floats() const {
-  const auto* halves = static_cast<const std::uint16_t*>(host_.mapped);
-  std::vector<float> values(std::size_t(host_.size / 2));
-  for (std::size_t i = 0; i < values.size(); ++i) values[i] = glm::unpackHalf1x16(halves[i]);
+std::vector<float> halves_to_floats(std::span<const std::uint8_t> bytes) {
+  std::vector<float> values(bytes.size() / 2);
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    std::uint16_t half;
+    std::memcpy(&half, bytes.data() + 2 * i, 2);
+    values[i] = glm::unpackHalf1x16(half);
+  }
   return values;
 }
+
+std::vector<float> Readback::halves_as_floats() const { return halves_to_floats(bytes()); }
 
 std::vector<std::uint8_t> Readback::read_image(Context& ctx, const ImageRef& src, VkImageLayout layout) {
   Graph g;

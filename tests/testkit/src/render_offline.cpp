@@ -1,6 +1,8 @@
 #include "morgana/testkit/render_offline.hpp"
 
+#include <cmath>
 #include <cstring>
+#include <glm/glm.hpp>
 
 #include "morgana/engine/error.hpp"
 #include "morgana/engine/resources.hpp"
@@ -34,6 +36,48 @@ OfflineFrame render_offline(Context& ctx, Renderer& renderer, bool hdr, const st
     std::memcpy(frame.rgba.data(), bytes.data(), bytes.size());
   else
     for (size_t i = 0; i < frame.rgba.size(); ++i) frame.rgba[i] = float(bytes[i]) / 255.0f;
+  return frame;
+}
+
+OfflineScene render_offline_scene(Context& ctx, Renderer& renderer, const std::optional<morgana::Camera>& camera) {
+  const Scene& s = renderer.scene();
+  morgana::Camera view = camera ? *camera : scene_camera(s);
+  view.reversed_z = true;
+  Image hdr = create_image(ctx, {{s.width, s.height}, VK_FORMAT_R16G16B16A16_SFLOAT,
+                                 VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT});
+  Image depth = create_image(ctx, {{s.width, s.height}, VK_FORMAT_D32_SFLOAT, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT});
+  SceneTarget target;
+  target.hdr = hdr.ref;
+  target.depth = depth.ref;
+  target.camera = view;
+  testkit::submit_and_wait(ctx, [&](VkCommandBuffer cmd) { renderer.record_scene(cmd, target, ctx.frames().frame()); });
+  OfflineScene frame{s.width, s.height, {}, {}, {}, renderer.report()};
+  if (!frame.report.skipped) {
+    frame.rgba = testkit::halves_to_floats(
+        testkit::Readback::read_image(ctx, hdr.ref, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL));
+    const std::vector<uint8_t> bytes =
+        testkit::Readback::read_image(ctx, depth.ref, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+    std::vector<float> depths(bytes.size() / 4);
+    std::memcpy(depths.data(), bytes.data(), bytes.size());
+    // z_ndc = A + B / w (Camera::depth_projection), w the depth along the view axis; the ray's length is w over
+    // the cosine between the ray and the axis.
+    const glm::dvec2 ab = view.depth_projection();
+    const CameraGpu gpu = view.gpu();
+    const glm::dvec3 axis = glm::normalize(glm::cross(glm::dvec3(gpu.up), glm::dvec3(gpu.right)));
+    frame.view_distance_m.resize(depths.size());
+    frame.sea.resize(depths.size());
+    for (uint32_t y = 0; y < s.height; ++y)
+      for (uint32_t x = 0; x < s.width; ++x) {
+        const size_t i = size_t(y) * s.width + x;
+        const double w = ab.y / (double(depths[i]) - ab.x);
+        const double cosine = glm::dot(view.ray({(x + 0.5) / s.width, (y + 0.5) / s.height}), axis);
+        frame.view_distance_m[i] = depths[i] > 0.0f ? float(w / cosine) : INFINITY;  // reversed-Z: 0 is infinity
+        frame.sea[i] = frame.rgba[4 * i + 3] == 0.0f ? 1.0f : 0.0f;
+      }
+  }
+  destroy(ctx, depth);
+  destroy(ctx, hdr);
+  if (frame.report.skipped) throw Error(frame.report.error);
   return frame;
 }
 

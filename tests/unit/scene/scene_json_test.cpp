@@ -33,7 +33,8 @@ TEST(SceneJson, ReadsValuesAndKeepsDefaults) {
 TEST(SceneJson, OutOfRangeNamesFileLineKeyAndRange) {
   EXPECT_EQ(error_of("{\n \"sky\": {\n  \"turbidity\": 11\n }\n}"),
             "s.json:3: sky.turbidity: 11 is outside the allowed range [1, 10]");
-  EXPECT_EQ(error_of("{\"ocean\": {\"fft_size\": 100}}"), "s.json:1: ocean.fft_size: must be one of 64, 128, 256, 512");
+  EXPECT_EQ(error_of("{\"ocean\": {\"fft_size\": 100}}"),
+            "s.json:1: ocean.fft_size: must be one of 64, 128, 256, 512 (or 0: the quality preset's)");
 }
 
 TEST(SceneJson, TwilightDownToMinus18AndTheAtmosphereLatitude) {

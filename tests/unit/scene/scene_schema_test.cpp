@@ -104,7 +104,7 @@ TEST(SceneSchema, ScenesBuiltInCodeAreCheckedLikeFiles) {
             "linear");
   s = Scene{};
   s.ocean.fft_size = 100;
-  EXPECT_EQ(error_of([&] { validate_scene(s); }), "ocean.fft_size: must be one of 64, 128, 256, 512");
+  EXPECT_EQ(error_of([&] { validate_scene(s); }), "ocean.fft_size: must be one of 64, 128, 256, 512 (or 0: the quality preset's)");
   s = Scene{};
   s.sky.turbidity = NAN;
   EXPECT_EQ(error_of([&] { validate_scene(s); }), "sky.turbidity: nan is outside the allowed range [1, 10]");

@@ -1,17 +1,22 @@
-// `morgana bench frame`: whole-frame GPU time (submit to completion) and per-pass GPU times for a scene.
+// `morgana bench frame`: whole-frame GPU time (submit to completion) and per-pass GPU times for a scene, against
+// the reference pass (one full-screen texture copy at the frame's size) timed the same way, interleaved.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
 
 #include "bench/bench.hpp"
 #include "common/median.hpp"
+#include "common/quality_option.hpp"
 #include "morgana/engine/error.hpp"
 #include "morgana/engine/vk_check.hpp"
 #include "morgana/scene/renderer.hpp"
+#include "morgana/scene/quality.hpp"
 #include "morgana/testkit/offline.hpp"
+#include "morgana/testkit/reference_pass.hpp"
 
 namespace {
 using morgana::cli::median;
@@ -19,6 +24,7 @@ struct Options {
   std::string scene = "default";
   uint32_t width = 1280, height = 720, frames = 30;
   double bob_m = 0.0;  // camera bobbing amplitude (a ship's deck): a new eye height every frame
+  std::optional<std::string> quality;
 };
 
 double percentile(std::vector<double> values, double p) {
@@ -34,6 +40,7 @@ void run(const Options& o) {
   morgana::scene::Scene scene = morgana::scene::load_scene(o.scene);
   scene.width = o.width;
   scene.height = o.height;
+  morgana::cli::apply_quality_option(scene, o.quality, "auto");
   auto ctx = morgana::Context::create({});
   // A real-time host: refraction tables for new eye heights are built on the worker thread.
   morgana::scene::RendererOptions options;
@@ -44,7 +51,13 @@ void run(const Options& o) {
                                                        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT});
   morgana::scene::FrameTarget frame_target;
   frame_target.image = target.ref;
-  std::vector<double> frame_ms, record_ms;
+  const morgana::testkit::ReferencePass reference(*ctx, {o.width, o.height}, VK_FORMAT_R8G8B8A8_SRGB);
+  const auto wall_ms = [&](const std::function<void(VkCommandBuffer)>& record) {
+    const auto begin = std::chrono::steady_clock::now();
+    morgana::testkit::submit_and_wait(*ctx, record);
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
+  };
+  std::vector<double> frame_ms, record_ms, reference_ms;
   std::map<std::string, std::vector<double>> pass_ms;
   std::vector<std::string> order;
   const double start = scene.time_s, eye_height = scene.camera.height_m;
@@ -52,18 +65,18 @@ void run(const Options& o) {
     scene.time_s = start + i / 30.0;
     scene.camera.height_m = eye_height + o.bob_m * std::sin(2.0 * M_PI * scene.time_s / 4.0);  // a 4 s swell
     renderer.set_scene(scene);
-    const auto begin = std::chrono::steady_clock::now();
     double record = 0.0;
-    morgana::testkit::submit_and_wait(*ctx, [&](VkCommandBuffer cmd) {
+    const double ms = wall_ms([&](VkCommandBuffer cmd) {
       const auto record_begin = std::chrono::steady_clock::now();
       renderer.record(cmd, frame_target, true);
       record = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - record_begin).count();
     });
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
     const auto& report = renderer.report(true);
+    const double reference_pass = wall_ms([&](VkCommandBuffer cmd) { reference.record(cmd, target.ref); });
     if (i < 2) continue;
     frame_ms.push_back(ms);
     record_ms.push_back(record);
+    reference_ms.push_back(reference_pass);
     for (const auto& t : report.timings) {
       if (!pass_ms.count(t.name)) order.push_back(t.name);
       pass_ms[t.name].push_back(t.ms);
@@ -76,11 +89,14 @@ void run(const Options& o) {
   out["device"] = ctx->device_name();
   out["driver"] = ctx->driver_string();
   out["scene"] = scene.name;
+  out["quality"] = renderer.drawn_scene().quality.value();
   out["width"] = o.width;
   out["height"] = o.height;
   out["frames"] = o.frames;
   out["median_ms"] = median(frame_ms);
   out["p90_ms"] = sorted[std::min(sorted.size() - 1, size_t(0.9 * sorted.size()))];
+  out["reference_pass_ms"] = median(reference_ms);
+  out["frame_over_reference"] = median(frame_ms) / median(reference_ms);
   out["bob_m"] = o.bob_m;
   out["record_cpu_median_ms"] = median(record_ms);  // CPU time of Renderer::record alone
   out["record_cpu_p99_ms"] = percentile(record_ms, 0.99);
@@ -99,5 +115,6 @@ void morgana::cli::add_bench_frame_command(CLI::App& bench) {
   cmd->add_option("--height", opts->height, "[16, 8192]")->capture_default_str();
   cmd->add_option("--frames", opts->frames, "timed frames [3, 10000]")->capture_default_str();
   cmd->add_option("--bob-m", opts->bob_m, "camera bobbing amplitude (m), a 4 s period [0, 100]")->capture_default_str();
+  morgana::cli::add_quality_option(cmd, opts->quality, "auto");
   cmd->callback([opts] { run(*opts); });
 }

@@ -12,9 +12,9 @@
 
 #include "bench/bench.hpp"
 #include "common/median.hpp"
+#include "common/quality_option.hpp"
 #include "morgana/engine/error.hpp"
 #include "morgana/ocean/surface_query.hpp"
-#include "morgana/scene/scene_waves.hpp"
 
 namespace {
 using namespace morgana;
@@ -23,6 +23,7 @@ struct Options {
   std::string scene = "default";
   std::uint32_t points = 1;
   std::uint32_t repeats = 5;
+  std::optional<std::string> quality;
 };
 
 double microseconds_per_point(const ocean::SurfaceQuery& query, const std::vector<glm::dvec2>& xy,
@@ -40,7 +41,7 @@ double microseconds_per_point(const ocean::SurfaceQuery& query, const std::vecto
 void run(const Options& o) {
   require_range("--points", o.points, 1, 1e6);
   require_range("--repeats", o.repeats, 1, 1000);
-  const ocean::OceanWavesSettings settings = scene::waves_settings(scene::load_scene(o.scene).ocean);
+  const ocean::OceanWavesSettings settings = cli::rendered_waves(o.scene, o.quality);
   const ocean::SurfaceQuery query(settings);
   std::mt19937 random(1);
   std::uniform_real_distribution<double> coordinate(-1000, 1000);
@@ -67,5 +68,6 @@ void morgana::cli::add_bench_ocean_query_command(CLI::App& bench) {
   cmd->add_option("--scene", o->scene, "built-in scene name or JSON file")->capture_default_str();
   cmd->add_option("--points", o->points, "points per batch (one time), 1..1e6")->capture_default_str();
   cmd->add_option("--repeats", o->repeats, "timed batches, 1..1000")->capture_default_str();
+  cli::add_quality_option(cmd, o->quality, "high, as `morgana render`");
   cmd->callback([o] { run(*o); });
 }

@@ -2,6 +2,7 @@
 // sky, atmosphere, wind and tone mapping.
 #include "commands.hpp"
 #include "demo.hpp"
+#include "common/quality_option.hpp"
 
 void morgana::cli::add_demo_commands(CLI::App& root) {
   auto opts = std::make_shared<morgana::demo::Options>();
@@ -9,6 +10,7 @@ void morgana::cli::add_demo_commands(CLI::App& root) {
   cmd->add_option("--scene", opts->scene, "built-in scene name or scene JSON file")->capture_default_str();
   cmd->add_option("--width", opts->width, "window width in pixels [16, 8192] (default: the scene's)");
   cmd->add_option("--height", opts->height, "window height in pixels [16, 8192] (default: the scene's)");
+  morgana::cli::add_quality_option(cmd, opts->quality, "auto");
   cmd->add_option("--frames", opts->frames, "run this many frames, then exit (for tests)");
   cmd->add_option("--screenshot", opts->screenshot,
                   "write a PNG of the last frame (tone-mapped, without the panel), then exit (after --frames, default 1)");

@@ -9,7 +9,7 @@
 
 #include "morgana/engine/context.hpp"
 #include "morgana/ocean/surface_query.hpp"
-#include "morgana/scene/scene_waves.hpp"
+#include "common/quality_option.hpp"
 #include "morgana/testkit/gpu_wave_field.hpp"
 #include "ocean/ocean.hpp"
 
@@ -20,12 +20,13 @@ struct HeightOptions {
   std::string scene = "default";
   double x = 0, y = 0, t = 0;
   bool compare_gpu = false;
+  std::optional<std::string> quality;
 };
 
 nlohmann::json vector_json(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
 
 void run_height(const HeightOptions& o) {
-  const ocean::OceanWavesSettings settings = scene::waves_settings(scene::load_scene(o.scene).ocean);
+  const ocean::OceanWavesSettings settings = cli::rendered_waves(o.scene, o.quality);
   const ocean::SurfaceQuery query(settings);
   const glm::dvec2 xy(o.x, o.y);
   const auto start = std::chrono::steady_clock::now();
@@ -65,6 +66,7 @@ void morgana::cli::add_ocean_height_command(CLI::App& ocean) {
       ocean.add_subcommand("height", "The sea's surface above (x, y) at time t (JSON): height, normal, velocity");
   auto options = std::make_shared<HeightOptions>();
   height->add_option("--scene", options->scene, "built-in scene name or JSON file")->capture_default_str();
+  cli::add_quality_option(height, options->quality, "high, as `morgana render`");
   height->add_option("--x", options->x, "world x (east), m")->required();
   height->add_option("--y", options->y, "world y (north), m")->required();
   height->add_option("--t", options->t, "simulated time, s [0, 4.29e9)")->required();

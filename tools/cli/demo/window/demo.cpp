@@ -427,6 +427,7 @@ void print_validation(const Context& ctx) {
 
 void run(const Options& o) {
   scene::Scene scene = scene::load_scene(o.scene);
+  if (o.quality) scene.quality = o.quality;  // absent from both: the renderer's auto
   if (o.width) {
     require_range("--width", o.width, 16, 8192);
     scene.width = o.width;

@@ -2,6 +2,7 @@
 // `morgana demo`: the scene in a window with a Dear ImGui panel and keys; the reference host of
 // docs/integration.md (frames in flight, swapchain, teardown).
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,7 @@ namespace morgana::demo {
 struct Options {
   std::string scene = "default";  // built-in name or JSON file
   uint32_t width = 0, height = 0; // window size; 0: the scene's resolution
+  std::optional<std::string> quality;  // beats the scene's `quality` (absent from both: auto)
   uint32_t frames = 0;            // run this many frames, then exit; 0: until Esc or the window closes
   std::string screenshot;         // write a PNG of the last frame (tone-mapped, without the panel), then exit
   std::string exr;                // write an EXR of the last frame's linear radiance, then exit

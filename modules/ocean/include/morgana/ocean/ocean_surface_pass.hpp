@@ -69,6 +69,9 @@ class MORGANA_API OceanSurfacePass {
   // any profile, its row nearest 549 nm is used), loads hdr_target (RGBA16F, linear radiance in the sky model's
   // units) and clears + writes depth (kSurfaceDepthFormat, same size). Its uniforms go through the staging ring.
   // Throws InputError for frame values out of range or a camera height that is not the table's observer height.
+  // Makes the pipeline of one shading ahead of the first add() that uses it (add() makes it otherwise).
+  const Pipeline& prepare(bool per_pixel_shading);
+
   SurfaceOutputs add(graph::Graph& graph, Executor& executor, const OceanWavesOutputs& waves,
                      graph::ImageHandle refraction_table,
                      graph::ImageHandle sky_texture, VkSampler sky_sampler, const atmosphere::RefractionTable& table,

@@ -97,6 +97,9 @@ struct FrameReport {
   std::string error;
 };
 
+// The scene's own camera (position, yaw, pitch, roll, field of view) at the scene's width and height.
+MORGANA_API morgana::Camera scene_camera(const Scene& scene);
+
 class MORGANA_API Renderer {
  public:
   explicit Renderer(Context& ctx, const RendererOptions& options = {});
@@ -106,8 +109,10 @@ class MORGANA_API Renderer {
 
   // Validates everything the scene names (ranges, enums, the date, the profile file, which is read here once)
   // and takes it; throws InputError naming the bad parameter. Cheap when nothing changed.
+  // The scene's quality preset (`quality`, auto: by the device, quality.hpp) fills the settings it leaves open.
   void set_scene(const Scene& scene);
-  const Scene& scene() const;
+  const Scene& scene() const;        // as set
+  const Scene& drawn_scene() const;  // with its quality preset applied: what record() draws
 
   // Records one view of frame `frame.index` at the scene's time into `cmd` (several calls per frame: several
   // views). Never throws once it has begun recording: errors go to on_error and the frame is skipped. With

@@ -26,6 +26,7 @@ struct Sun {
 struct Sky {
   double turbidity = 3.0;
   double albedo = 0.1;     // ground (sea) albedo of the Hosek-Wilkie model
+  std::string shading = "preset";  // preset | automatic | dome | per-pixel (the sun pass's sky lookup)
 };
 
 struct Atmosphere {
@@ -40,10 +41,12 @@ struct Ocean {
   double wind_speed_mps = 7.0;       // at 10 m
   double wind_direction_deg = 270.0; // direction the wind blows towards, clockwise from north
   double fetch_km = 300.0;
-  uint32_t cascades = 3;
-  uint32_t fft_size = 256;
+  // Quality settings: 0 and "preset" take the scene's quality preset's value (quality.hpp).
+  uint32_t cascades = 0;
+  uint32_t fft_size = 0;
   uint64_t seed = 1;
-  double grid_cell_px = 8.0;         // projected-grid cell size in pixels (quality setting)
+  double grid_cell_px = 0.0;         // projected-grid cell size in pixels
+  std::string shading = "preset";    // preset | vertex | pixel
 };
 
 struct Camera {
@@ -72,6 +75,9 @@ struct Tonemap {
 
 struct Scene {
   std::string name = "default";
+  // auto | low | high | reference (quality.hpp); none: the host's default (the library and the demo: auto,
+  // `morgana render`: high).
+  std::optional<std::string> quality;
   Sun sun;
   Sky sky;
   Atmosphere atmosphere;

@@ -26,6 +26,7 @@ struct SceneField {
   double min = 0, max = 0;           // numbers, integers and the entries of a list
   std::vector<std::string> choices;  // strings: the allowed values (empty: any string)
   std::vector<double> values;        // integers: the allowed values when not every one in [min, max] is
+  bool zero_is_preset = false;       // numbers and integers: 0 takes the quality preset's value
   size_t max_count = 0;              // lists: 1 to max_count entries in a file (empty in code: the default)
   std::string_view entries;          // lists: what an entry is, for messages ("wavelengths")
   std::string_view unit;

@@ -7,6 +7,9 @@
 
 namespace morgana::scene {
 
+// The spectrum of the sea (what the quality preset leaves alone).
+MORGANA_API ocean::SpectrumParams wave_spectrum(const Ocean& sea);
+// `sea` with its quality preset applied (with_quality, Renderer::drawn_scene); Error when it is not.
 MORGANA_API ocean::OceanWavesSettings waves_settings(const Ocean& sea);
 
 }  // namespace morgana::scene

@@ -14,6 +14,9 @@
 
 namespace morgana::testkit {
 
+// Bytes of an RGBA16F image as floats.
+std::vector<float> halves_to_floats(std::span<const std::uint8_t> bytes);
+
 class Readback {
  public:
   explicit Readback(Context& ctx);

@@ -19,4 +19,16 @@ struct OfflineFrame {
 OfflineFrame render_offline(Context& ctx, Renderer& renderer, bool hdr,
                             const std::optional<morgana::Camera>& camera = std::nullopt);
 
+// The scene half alone (Renderer::record_scene) with its AOVs, for EXR files and coverage tests. The view is the
+// scene's camera (or `camera`) with reversed-Z depth, so that distances keep their precision to the horizon.
+struct OfflineScene {
+  uint32_t width = 0, height = 0;
+  std::vector<float> rgba;             // linear HDR radiance; alpha 0 on sea, 1 elsewhere
+  std::vector<float> view_distance_m;  // along each pixel's ray to the sea; infinity for sky
+  std::vector<float> sea;              // 1 where the ocean covered the pixel, else 0
+  FrameReport report;
+};
+OfflineScene render_offline_scene(Context& ctx, Renderer& renderer,
+                                  const std::optional<morgana::Camera>& camera = std::nullopt);
+
 }  // namespace morgana::scene

@@ -1,0 +1,50 @@
+#include "morgana/scene/quality.hpp"
+
+#include "morgana/engine/context.hpp"
+#include "morgana/engine/error.hpp"
+
+namespace morgana::scene {
+
+QualitySettings quality_settings(Quality q) {
+  switch (q) {
+    case Quality::low: return {128, 2, 10.0, "vertex", "automatic"};
+    case Quality::high: return {256, 4, 6.0, "pixel", "automatic"};
+    case Quality::reference: return {512, 4, 2.0, "pixel", "per-pixel"};
+  }
+  throw Error("quality_settings: unknown preset");
+}
+
+const char* quality_name(Quality q) {
+  switch (q) {
+    case Quality::low: return "low";
+    case Quality::high: return "high";
+    case Quality::reference: return "reference";
+  }
+  return "?";
+}
+
+Quality device_quality(const Context& ctx) {
+  return ctx.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU ? Quality::low : Quality::high;
+}
+
+Quality scene_quality(const Scene& scene, Quality automatic) {
+  const std::string name = scene.quality.value_or("auto");
+  if (name == "auto") return automatic;
+  for (Quality q : {Quality::low, Quality::high, Quality::reference})
+    if (name == quality_name(q)) return q;
+  throw InputError("quality: \"" + name + "\" is not one of auto, low, high, reference");
+}
+
+Scene with_quality(const Scene& scene, Quality q) {
+  const QualitySettings preset = quality_settings(q);
+  Scene s = scene;
+  if (s.ocean.fft_size == 0) s.ocean.fft_size = preset.fft_size;
+  if (s.ocean.cascades == 0) s.ocean.cascades = preset.cascades;
+  if (s.ocean.grid_cell_px == 0.0) s.ocean.grid_cell_px = preset.grid_cell_px;
+  if (s.ocean.shading == "preset") s.ocean.shading = preset.ocean_shading;
+  if (s.sky.shading == "preset") s.sky.shading = preset.sky_shading;
+  s.quality = quality_name(q);
+  return s;
+}
+
+}  // namespace morgana::scene
