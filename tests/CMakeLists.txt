@@ -46,6 +46,9 @@ morgana_test_dirs(gpu gpu)
 # The long soak (10 000 frames in flight with random scene changes): `ctest -L soak`, outside the default run.
 add_test(NAME morgana_gpu_frames_soak COMMAND morgana_gpu_frames --gtest_filter=FramesInFlight.SoakWithRandomSceneChanges)
 set_tests_properties(morgana_gpu_frames_soak PROPERTIES LABELS soak ENVIRONMENT MORGANA_SOAK_FRAMES=10000)
+# The coverage sweep at its full size (504 cameras x 2 presets, ~8 min on 2 cores): `ctest -L slow`.
+add_test(NAME morgana_gpu_scene_coverage_full COMMAND morgana_gpu_scene --gtest_filter=ViewCoverage.*)
+set_tests_properties(morgana_gpu_scene_coverage_full PROPERTIES LABELS slow ENVIRONMENT MORGANA_COVERAGE_CAMERAS=504)
 morgana_test_dirs(reliability reliability)  # extreme sweeps and malformed input (run alone: ctest -L reliability)
 add_subdirectory(fuzz)
 add_subdirectory(consumer)  # installed-package test (label integration)

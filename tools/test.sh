@@ -8,7 +8,7 @@ jobs=$(nproc)
 
 cmake --preset default
 cmake --build build -j"$jobs"
-ctest --test-dir build --output-on-failure -j"$jobs" --timeout 600 -LE soak  # soak: `ctest -L soak`
+ctest --test-dir build --output-on-failure -j"$jobs" --timeout 600 -LE 'soak|slow'  # the long ones: `ctest -L 'soak|slow'`
 
 # The sanitizer run covers the CPU code (the unit tests): only they are built there (not the CLI, the GPU tests).
 cmake --preset asan

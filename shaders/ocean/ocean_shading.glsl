@@ -16,24 +16,47 @@ const float sun_lobe_half_span_per_step = 500.0;  // 0.5 / sun_lobe_step
 // tap could add to the pixel.
 const float sun_lobe_cutoff = 60.0;
 
+// Aerial perspective (common/aerial_perspective.glsl) over the straight ray from the eye down to the sea point
+// `distance` away in the horizontal direction `horizontal`: the air dims the sea and adds the light it scatters,
+// which for a downward ray (T(inf) = 0) tends to the horizon's sky, so the far sea fades into the sky above it.
+vec3 ocean_haze(vec3 radiance, float distance, vec2 horizontal) {
+  float h0 = surface.observer_height;
+  float sin_elevation = -h0 / max(distance, h0);
+  float rayleigh = haze_equivalent_length(h0, sin_elevation, distance, surface.haze_rayleigh.w);
+  float aerosol = haze_equivalent_length(h0, sin_elevation, distance, surface.haze_aerosol.w);
+  vec3 transmittance = exp(-(surface.haze_rayleigh.xyz * rayleigh + surface.haze_aerosol.xyz * aerosol));
+  vec3 horizon = sample_sky(sky_texture, vec3(horizontal, 0.0), surface.sun_direction);
+  return radiance * transmittance + horizon * (1.0 - transmittance);
+}
+
 // sea_dx, sea_dy: world-space derivatives of the sea point across the footprint (the columns of J).
-vec3 ocean_shade(vec2 sea_offset, vec3 view_in, vec2 geometry, float foam, vec2 sea_dx, vec2 sea_dy) {
+vec3 ocean_shade(vec2 sea_offset, vec3 view_in, vec2 geometry, vec2 sea_dx, vec2 sea_dy) {
   vec3 v = normalize(view_in);
   vec2 wind_along = surface.downwind, wind_across = vec2(-surface.downwind.y, surface.downwind.x);
   float footprint_along = ocean_footprint_length(sea_dx, sea_dy, wind_along);
   float footprint_across = ocean_footprint_length(sea_dx, sea_dy, wind_across);
 
   vec2 slope_wind = vec2(0.0), choppy = vec2(0.0);
+  float choppy_xy = 0.0;
   vec2 sigma_sq = surface.unresolved_slope_variance;
   int cascades = ocean_cascade_count();
   for (int c = 0; c < cascades; ++c) {
     float w_along = cascade_weight(c, footprint_along), w_across = cascade_weight(c, footprint_across);
-    vec4 s = textureLod(ocean_field, vec3(cascade_uv(c, sea_offset), float(2 * c + 1)), 0.0);
+    vec2 uv = cascade_uv(c, sea_offset);
+    vec4 s = textureLod(ocean_field, vec3(uv, float(2 * c + 1)), 0.0);
     slope_wind += vec2(w_along * dot(s.xy, wind_along), w_across * dot(s.xy, wind_across));
-    choppy += sqrt(w_along * w_across) * s.zw;
+    float w = sqrt(w_along * w_across);
+    choppy += w * s.zw;
+    choppy_xy += w * textureLod(ocean_field, vec3(uv, float(2 * c)), 0.0).w;
     sigma_sq += vec2(ocean_filtered_variance(surface.resolved_along[c], w_along),
                      ocean_filtered_variance(surface.resolved_across[c], w_across));
   }
+  // Whitecaps where the choppy map folds (Jacobian below the threshold) over this footprint; the Jacobian's spread
+  // from the filtered-out waves: its derivative terms have about choppiness^2 x their slope variance (Dupuy &
+  // Bruneton 2012 treat the unresolved Jacobian as Gaussian).
+  float jacobian_sigma = surface.choppiness * sqrt(sigma_sq.x + sigma_sq.y);
+  float foam = ocean_foam_coverage(ocean_jacobian(vec4(0.0, 0.0, 0.0, choppy_xy), vec4(0.0, 0.0, choppy)),
+                                   surface.foam_jacobian, jacobian_sigma);
   sigma_sq = max(sigma_sq, vec2(surface.variance_floor));
   vec2 slope_world = slope_wind.x * wind_along + slope_wind.y * wind_across;
   vec3 n = normalize(ocean_surface_normal(vec4(0.0), vec4(slope_world, choppy)));
@@ -97,6 +120,7 @@ vec3 ocean_shade(vec2 sea_offset, vec3 view_in, vec2 geometry, float foam, vec2 
   float sun_solid_angle = OCEAN_PI * surface.sun_angular_radius * surface.sun_angular_radius;
   vec3 irradiance = surface.sky_irradiance + surface.sun_radiance * sun_solid_angle * max(surface.sun_direction.z, 0.0);
   vec3 whitecap = surface.foam_albedo * irradiance / OCEAN_PI;
+  vec3 seen = ocean_haze(mix(sky + water + sun, whitecap, clamp(foam, 0.0, 1.0)), geometry.y, -normalize(v.xy));
   // The target is RGBA16F: keep the sun's reflection at its largest finite value rather than infinity.
-  return min(mix(sky + water + sun, whitecap, clamp(foam, 0.0, 1.0)), vec3(65504.0));
+  return min(seen, vec3(65504.0));
 }

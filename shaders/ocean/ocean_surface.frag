@@ -10,6 +10,7 @@
 #include "common/refraction_table.glsl"
 #include "common/hosek_wilkie.glsl"
 #include "common/sky_texture.glsl"
+#include "common/aerial_perspective.glsl"
 #include "common/ocean_brdf.glsl"
 #include "common/ocean_sun_image.glsl"
 #include "common/ocean_surface.glsl"
@@ -20,9 +21,8 @@
 layout(location = 0) in vec2 sea_offset;
 layout(location = 1) in vec3 view_in;
 layout(location = 2) in vec2 geometry;
-layout(location = 3) in float foam;
 layout(location = 0) out vec4 out_colour;
 
 void main() {
-  out_colour = vec4(ocean_shade(sea_offset, view_in, geometry, foam, dFdx(sea_offset), dFdy(sea_offset)), 0.0);
+  out_colour = vec4(ocean_shade(sea_offset, view_in, geometry, dFdx(sea_offset), dFdy(sea_offset)), 0.0);
 }

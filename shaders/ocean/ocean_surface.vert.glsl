@@ -12,6 +12,7 @@
 #ifdef OCEAN_VERTEX_LIGHTING
 #include "common/hosek_wilkie.glsl"
 #include "common/sky_texture.glsl"
+#include "common/aerial_perspective.glsl"
 #include "ocean/ocean_shading.glsl"
 layout(location = 0) out vec3 out_radiance;
 #else
@@ -19,14 +20,23 @@ layout(location = 0) out vec3 out_radiance;
 layout(location = 0) out vec2 out_sea_offset;  // the undisplaced sea point from the point under the eye (m)
 layout(location = 1) out vec3 out_view;      // unit vector from the sea point to the eye, in the sea's local frame
 layout(location = 2) out vec2 out_geometry;  // x: bending of the ray |apparent| - |elevation at sea| (rad); y: distance (m)
-layout(location = 3) out float out_foam;     // whitecap coverage
 #endif
 
 const float steepest = 1.5707;  // rad: a ray straight down keeps a finite tangent
+const ivec2 cell_corners[6] = ivec2[](ivec2(0, 0), ivec2(0, 1), ivec2(1, 0), ivec2(1, 0), ivec2(0, 1), ivec2(1, 1));
+
+// The grid vertex: the index buffer's for the sea; the underlay draws its coarser grid without indices, corner
+// i % 6 of cell i / 6 (the same two triangles per cell as the index buffer). Selected, not branched on.
+int grid_vertex(int columns) {
+  int cell = gl_VertexIndex / 6;
+  ivec2 corner = ivec2(cell % (columns - 1), cell / (columns - 1)) + cell_corners[gl_VertexIndex % 6];
+  return surface.underlay.x > 0.5 ? corner.y * columns + corner.x : gl_VertexIndex;
+}
 
 void main() {
   int columns = int(surface.grid_size.x);
-  vec2 uv = surface.grid_origin_uv + vec2(gl_VertexIndex % columns, gl_VertexIndex / columns) * surface.grid_step_uv;
+  int vertex = grid_vertex(columns);
+  vec2 uv = surface.grid_origin_uv + vec2(vertex % columns, vertex / columns) * surface.grid_step_uv;
   vec3 ray = camera_ray(surface.camera, uv);
   float horizontal_length = length(ray.xy);
   vec2 horizontal = horizontal_length > 1e-6 ? ray.xy / horizontal_length : vec2(0.0, 1.0);
@@ -46,42 +56,32 @@ void main() {
   float cell = h0 * surface.grid_cell_angle / max(mean_tangent * mean_tangent * cos_apparent * cos_apparent, 1e-30);
 
   vec3 displacement = vec3(0.0);
-  vec4 slope = vec4(0.0);
-  float choppy_xy = 0.0;
-  float filtered_variance = surface.unresolved_slope_variance.x + surface.unresolved_slope_variance.y;
   int cascades = ocean_cascade_count();
   for (int c = 0; c < cascades; ++c) {
-    float w = cascade_weight(c, cell);
     vec3 coord = vec3(cascade_uv(c, sea_offset), float(2 * c));
-    vec4 d = textureLod(ocean_field, coord, 0.0);
-    displacement += w * d.xyz;
-    choppy_xy += w * d.w;
-    slope += w * textureLod(ocean_field, coord + vec3(0.0, 0.0, 1.0), 0.0);
-    filtered_variance += ocean_filtered_variance(surface.resolved_along[c] + surface.resolved_across[c], w);
+    displacement += cascade_weight(c, cell) * textureLod(ocean_field, coord, 0.0).xyz;
   }
-  // The Jacobian's spread from the filtered-out waves: its derivative terms have about choppiness^2 x the slope
-  // variance (Dupuy & Bruneton 2012 treat the unresolved Jacobian as Gaussian).
-  float jacobian_sigma = surface.choppiness * sqrt(filtered_variance);
-  float foam = ocean_foam_coverage(ocean_jacobian(vec4(0.0, 0.0, 0.0, choppy_xy), slope), surface.foam_jacobian, jacobian_sigma);
 
   // Drawn on the apparent ray at the sea point's distance: the vertex lands exactly on its pixel, with the waves'
   // displacement added in the local frame.
+  // The underlay draw (surface.underlay.x = 1) places the undisplaced sea just in front of the far value, behind
+  // every displaced point: it shows only where the displaced grid left the pixel uncovered.
   vec3 eye = surface.camera.position.xyz;
-  vec3 position = eye + vec3(horizontal * distance, distance * tan(apparent)) + displacement;
+  vec3 position = eye + vec3(horizontal * distance, distance * tan(apparent)) + displacement * (1.0 - surface.underlay.x);
   vec3 relative = position - eye;
   vec3 clip = camera_project(surface.camera, relative);
-  gl_Position = vec4(clip.xy, surface.depth_projection.x * clip.z + surface.depth_projection.y, clip.z);  // the host's depth convention
+  float depth = surface.depth_projection.x * clip.z + surface.depth_projection.y;  // the host's depth convention
+  gl_Position = vec4(clip.xy, mix(depth, surface.underlay.y * clip.z, surface.underlay.x), clip.z);
 
   vec3 view = vec3(-horizontal * cos(elevation), -sin(elevation));
   vec2 geometry = vec2(elevation - apparent, distance);
 #ifdef OCEAN_VERTEX_LIGHTING
   // The footprint is the grid cell's: along the view and across it.
-  out_radiance = ocean_shade(sea_offset, view, geometry, foam, horizontal * cell,
+  out_radiance = ocean_shade(sea_offset, view, geometry, horizontal * cell,
                              vec2(horizontal.y, -horizontal.x) * distance * surface.grid_cell_angle);
 #else
   out_sea_offset = sea_offset;
   out_view = view;
   out_geometry = geometry;
-  out_foam = foam;
 #endif
 }

@@ -43,6 +43,9 @@ struct OceanSurfaceUniforms {
   vec4 resolved_across;      // per cascade: across the wind
   vec4 eye_patch_x;          // per cascade: the eye's world x / patch_m, its fraction (computed in double)
   vec4 eye_patch_y;          // the same for y
+  vec4 haze_rayleigh;        // xyz: sea-level Rayleigh scattering per channel (1/m; 0: no haze), w: scale height (m)
+  vec4 haze_aerosol;         // xyz: sea-level aerosol extinction per channel (1/m), w: scale height (m)
+  vec4 underlay;             // x: 1 in the underlay draw (the undisplaced sea behind the sea), y: its NDC depth
 };
 
 layout(std140, set = 0, binding = 0) uniform SurfaceBlock { OceanSurfaceUniforms surface; };

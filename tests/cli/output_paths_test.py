@@ -32,6 +32,9 @@ REPORT_FILES = {
     "frame": {
         "frame_resolution.csv": "setting,error,ms", "frame_resolution.png": None,
         "ocean_grid_resolution.csv": "setting,error,ms", "ocean_grid_resolution.png": None},
+    "quality": {
+        "quality.csv": "preset,error,ms", "quality.png": None, "quality_scenes.csv": "scene,preset,error,ms",
+        "quality_flicker.csv": "preset,band,flicker,flicker_over_reference"},
 }
 REPORT_FILES["all"] = {k: v for files in REPORT_FILES.values() for k, v in files.items()}
 PLOT_NAME = "curve 'x' $(touch canary_plot);"

@@ -30,9 +30,13 @@ OceanSurfacePass::OceanSurfacePass(Context& ctx) : ctx_(ctx) {
   table_sampler_ = create_sampler(ctx, VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE);
 }
 
-// Each shading's pipeline is made when first asked for: a scene that never shades per pixel never compiles that
-// shader (on lavapipe ~100 s without Mesa's shader cache).
-const Pipeline& OceanSurfacePass::prepare(bool per_pixel_shading) {
+void OceanSurfacePass::prepare(bool per_pixel_shading) {
+  pipeline(per_pixel_shading);
+  pipeline(true);  // the underlay's
+}
+
+// Each shading's pipeline is made when first asked for: a sea shaded per pixel never compiles the per-vertex one.
+const Pipeline& OceanSurfacePass::pipeline(bool per_pixel_shading) {
   Pipeline& pipeline = per_pixel_shading ? per_pixel_ : per_vertex_;
   if (pipeline.pipeline != VK_NULL_HANDLE) return pipeline;
   GraphicsPipelineInfo info;
@@ -108,6 +112,7 @@ SurfaceOutputs OceanSurfacePass::add(graph::Graph& g, Executor& executor, const 
   const BufferHandle indices = index_count > 0 ? import_indices(g, executor) : BufferHandle{};
   SurfaceOutputs out;
   out.triangles = index_count / 3;
+  out.sea_horizon = setup.uniforms.sea_horizon;
   const graph::ImageHandle field = waves.field;
   g.add_pass(
       "ocean surface", PassKind::Graphics,
@@ -124,25 +129,36 @@ SurfaceOutputs OceanSurfacePass::add(graph::Graph& g, Executor& executor, const 
         if (frame.depth_holds_host_geometry) b.read(depth, Use::DepthAttachment);
         out.depth = b.write(depth, Use::DepthAttachment);
       },
-      [this, u, indices, field, sky_texture, sky_sampler, refraction_table, hdr_target, depth, index_count,
-       pipeline = &prepare(frame.per_pixel_shading), reversed = frame.reversed_z,
+      [this, u, underlay = setup.underlay, underlay_vertices = setup.underlay_vertices, indices, field, sky_texture,
+       sky_sampler, refraction_table, hdr_target, depth, index_count,
+       pipeline = &pipeline(frame.per_pixel_shading), underlay_pipeline = &pipeline(true), reversed = frame.reversed_z,
        load = frame.depth_holds_host_geometry](const PassContext& pc) {
         const VkCommandBuffer cmd = recording(pc).cmd;
         const ImageRef& depth_image = image(pc, depth);
         const float far_value = reversed ? 0.0f : 1.0f;
         begin_rendering(cmd, image(pc, hdr_target), nullptr, &depth_image, load ? nullptr : &far_value);
         if (index_count > 0) {
-          // Host-written ring memory read directly as this frame's uniform block.
-          FrameLoop& frames = ctx_.frames();
-          const StagingSlice uniforms = frames.stage({reinterpret_cast<const std::uint8_t*>(&u), sizeof u});
-          morgana::bind(cmd, *pipeline,
-                        {Descriptor::uniform_buffer(uniforms.buffer, uniforms.offset, sizeof u),
-                         Descriptor::sampled_image(image(pc, field).view, field_sampler_),
-                         Descriptor::sampled_image(image(pc, sky_texture).view, sky_sampler),
-                         Descriptor::sampled_image(image(pc, refraction_table).view, table_sampler_)});
+          // The sea, then the underlay (a coarser grid, undisplaced, at the depth just in front of the far value):
+          // wherever the displaced grid leaves the screen (narrow views of high waves, crests through the near
+          // plane, steep views from low eyes) the undisplaced sea shows through, so no pixel below the sea horizon
+          // is left to the sky. Drawn second and shaded per pixel whatever the sea's shading, its covered
+          // fragments fail the early depth test unshaded: it costs its few vertices and the holes' pixels.
+          // Host-written ring memory is read directly as each draw's uniform block.
           vkCmdSetDepthCompareOp(cmd, reversed ? VK_COMPARE_OP_GREATER : VK_COMPARE_OP_LESS);
+          FrameLoop& frames = ctx_.frames();
+          const auto bind_block = [&](const Pipeline& draw_pipeline, const detail::SurfaceUniforms& block) {
+            const StagingSlice uniforms = frames.stage({reinterpret_cast<const std::uint8_t*>(&block), sizeof block});
+            morgana::bind(cmd, draw_pipeline,
+                          {Descriptor::uniform_buffer(uniforms.buffer, uniforms.offset, sizeof block),
+                           Descriptor::sampled_image(image(pc, field).view, field_sampler_),
+                           Descriptor::sampled_image(image(pc, sky_texture).view, sky_sampler),
+                           Descriptor::sampled_image(image(pc, refraction_table).view, table_sampler_)});
+          };
+          bind_block(*pipeline, u);
           vkCmdBindIndexBuffer(cmd, buffer(pc, indices), 0, VK_INDEX_TYPE_UINT32);
           vkCmdDrawIndexed(cmd, index_count, 1, 0, 0, 0);
+          bind_block(*underlay_pipeline, underlay);
+          vkCmdDraw(cmd, underlay_vertices, 1, 0, 0);
         }
         vkCmdEndRendering(cmd);
       });

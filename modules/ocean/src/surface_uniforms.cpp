@@ -7,7 +7,9 @@
 #include "morgana/engine/context.hpp"
 #include "morgana/engine/error.hpp"
 #include "morgana/engine/vk_dispatch.hpp"
+#include "morgana/sky/aerial_perspective.hpp"
 #include "morgana/sky/solar.hpp"
+#include "common/glsl_cpp.hpp"
 
 namespace morgana::ocean::detail {
 
@@ -32,6 +34,7 @@ void validate_frame(const SurfaceFrame& f, const atmosphere::RefractionTable& ta
   require_range("foam jacobian", f.foam_jacobian, -1, 1);
   require_range("choppiness", f.choppiness, 0, 4);
   require_range("grid cell (px)", f.grid_cell_px, 2, 64);
+  if (f.haze_turbidity != 0.0) require_range("haze turbidity (0: none)", f.haze_turbidity, 1, 10);
   require_range("sun direction (length)", glm::length(f.sun_direction), 0.999, 1.001);
   const double h0 = table.settings.observer_height_m;
   // A real-time host's table may be a neighbouring height step while the exact one builds (TableLibrary).
@@ -125,6 +128,23 @@ SurfaceSetup surface_setup(const OceanWavesOutputs& waves, const atmosphere::Ref
     u.resolved_across[c] = float(waves.resolved_slope_variance_wind[c].y);
   }
 
+  if (frame.haze_turbidity > 0.0) {
+    for (int c = 0; c < 3; ++c) {
+      u.haze_rayleigh[c] = float(glsl::haze_rayleigh_coefficient(sky::kHazeRgbNm[c]));
+      u.haze_aerosol[c] = float(glsl::haze_aerosol_coefficient(sky::kHazeRgbNm[c], frame.haze_turbidity));
+    }
+  }
+  u.haze_rayleigh.w = float(glsl::HAZE_RAYLEIGH_SCALE_HEIGHT_M);
+  u.haze_aerosol.w = float(glsl::HAZE_AEROSOL_SCALE_HEIGHT_M);
+
+  const GridLayout coarse = grid_layout(camera, width, height, frame.grid_cell_px * kUnderlayCellFactor, sea_horizon);
+  setup.underlay = u;
+  setup.underlay.grid_size = {float(coarse.columns), float(coarse.rows)};
+  setup.underlay.grid_cell_angle = float(coarse.cell_angle);
+  setup.underlay.grid_origin_uv = {float(coarse.u0), float(coarse.v0)};
+  setup.underlay.grid_step_uv = {float(coarse.du), float(coarse.dv)};
+  setup.underlay.underlay = {1.0f, frame.reversed_z ? 1e-30f : std::nextafter(1.0f, 0.0f), 0.0f, 0.0f};
+  setup.underlay_vertices = coarse.rows > 1 ? (coarse.columns - 1) * (coarse.rows - 1) * 6 : 0;
   return setup;
 }
 

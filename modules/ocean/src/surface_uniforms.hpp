@@ -38,8 +38,10 @@ struct SurfaceUniforms {
   glm::vec4 bennett;
   glm::vec2 unresolved_slope_variance, depth_projection;
   glm::vec4 patch_m, wavelength_m, resolved_along, resolved_across, eye_patch_x, eye_patch_y;
+  glm::vec4 haze_rayleigh, haze_aerosol;
+  glm::vec4 underlay;  // x: 1 in the underlay draw, y: its NDC depth; z, w: 0
 };
-static_assert(sizeof(SurfaceUniforms) == 64 + 21 * 16);
+static_assert(sizeof(SurfaceUniforms) == 64 + 24 * 16);
 // std140 places a vec2 at a multiple of 8 and a vec3/vec4 at a multiple of 16: the C++ offsets must agree.
 static_assert(offsetof(SurfaceUniforms, sun_image_altitudes) == 64 + 3 * 16);
 static_assert(offsetof(SurfaceUniforms, downwind) == 64 + 6 * 16);
@@ -53,7 +55,12 @@ struct SurfaceSetup {
   SurfaceUniforms uniforms{};
   GridLayout grid;
   std::uint32_t max_rows = 0;  // rows the index buffer must hold for this camera and cell size
+  // The underlay draw: the undisplaced sea on a grid of kUnderlayCellFactor x the cells, just in front of the far
+  // value, drawn without indices (6 vertices a cell).
+  SurfaceUniforms underlay{};
+  std::uint32_t underlay_vertices = 0;
 };
+inline constexpr double kUnderlayCellFactor = 4.0;
 
 // Exported for the test kit's surface preview, which draws the sea with this block.
 // Validates the frame (InputError) and fills the uniform block and the grid for this frame.

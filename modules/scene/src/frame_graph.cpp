@@ -197,12 +197,14 @@ SceneImages build_scene(graph::Graph& g, Executor& executor, FrameModules& m, co
     surface.sun_direction = direction_from_angles(sun_true.azimuth, sun_true.elevation);
     surface.sun = ocean::sun_light(scene.sky.turbidity, sun_true.elevation);
     surface.sky_irradiance = ocean::sky_irradiance(cooked);
+    surface.haze_turbidity = scene.sky.turbidity;
     surface.grid_cell_px = scene.ocean.grid_cell_px;
     surface.per_pixel_shading = scene.ocean.shading == "pixel";
     const ocean::SurfaceOutputs sea = m.surface.add(g, executor, waves, table_image, sky_texture, m.sky.sampler(),
                                                     *table, images.hdr, images.depth, surface);
     images.hdr = sea.hdr;
     images.depth = sea.depth;
+    report.sea_horizon_rad = sea.sea_horizon;
   } else if (images.depth_wanted) {
     // No sea: the host still gets a depth image, all at the far value.
     const float far_value = camera.reversed_z ? 0.0f : 1.0f;

@@ -72,7 +72,9 @@ OfflineScene render_offline_scene(Context& ctx, Renderer& renderer, const std::o
         const double w = ab.y / (double(depths[i]) - ab.x);
         const double cosine = glm::dot(view.ray({(x + 0.5) / s.width, (y + 0.5) / s.height}), axis);
         frame.view_distance_m[i] = depths[i] > 0.0f ? float(w / cosine) : INFINITY;  // reversed-Z: 0 is infinity
-        frame.sea[i] = frame.rgba[4 * i + 3] == 0.0f ? 1.0f : 0.0f;
+        // The sea's own depth, not the HDR's alpha: below the sea horizon the sun pass clears alpha to 0 too, so a
+        // pixel the ocean's grid missed would pass for sea.
+        frame.sea[i] = depths[i] > 0.0f ? 1.0f : 0.0f;
       }
   }
   destroy(ctx, depth);

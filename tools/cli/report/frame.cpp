@@ -1,44 +1,14 @@
 #include "report/frame.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <iostream>
 
-#include "common/median.hpp"
-#include "common/plot.hpp"
-#include "morgana/engine/error.hpp"
-#include "morgana/scene/renderer.hpp"
-#include "morgana/testkit/render_offline.hpp"
+#include "report/rendered.hpp"
 
 namespace morgana::report {
 
 namespace {
-struct Rendered {
-  scene::OfflineFrame frame;
-  double ms;  // median submit-to-complete over a few frames
-};
-
-Rendered render(Context& ctx, scene::Scene s, int frames) {
-  scene::Renderer renderer(ctx);
-  std::vector<double> times;
-  Rendered r;
-  for (int i = 0; i < frames; ++i) {
-    renderer.set_scene(s);
-    const auto begin = std::chrono::steady_clock::now();
-    r.frame = scene::render_offline(ctx, renderer, true);
-    times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count());
-  }
-  r.ms = cli::median(times);
-  return r;
-}
-
-double luminance(const std::vector<float>& rgba, size_t pixel) {
-  return 0.2126 * rgba[4 * pixel] + 0.7152 * rgba[4 * pixel + 1] + 0.0722 * rgba[4 * pixel + 2];
-}
-
 // Relative RMS luminance error of `frame` against `reference` box-filtered down to frame's size.
 double relative_rms(const scene::OfflineFrame& frame, const scene::OfflineFrame& reference) {
   const uint32_t fx = reference.width / frame.width, fy = reference.height / frame.height;
@@ -56,30 +26,6 @@ double relative_rms(const scene::OfflineFrame& frame, const scene::OfflineFrame&
   return std::sqrt(error / std::max(norm, 1e-30));
 }
 
-void write(const std::string& out_dir, const std::string& name, const std::vector<std::string>& settings,
-           const std::vector<double>& errors, const std::vector<double>& ms, const std::string& title) {
-  const std::string csv = out_dir + "/" + name + ".csv", png = out_dir + "/" + name + ".png";
-  std::ofstream out(csv);
-  if (!out) throw InputError("--out: cannot write " + csv);
-  out << "setting,error,ms\n";
-  const std::string marks_path = out_dir + "/" + name + ".marks.csv";
-  std::ofstream marks(marks_path);
-  marks << "x,y,label\n";
-  for (size_t i = 0; i < settings.size(); ++i) {
-    out << settings[i] << "," << errors[i] << "," << ms[i] << "\n";
-    marks << ms[i] << "," << std::max(errors[i], 1e-6) << "," << settings[i] << "\n";
-  }
-  out.close();
-  marks.close();
-  cli::Plot figure{.out = png, .x = "ms", .y = {"error"}, .logy = true, .title = title};
-  figure.xlabel = "frame ms (lavapipe)";
-  figure.ylabel = "relative RMS luminance error";
-  figure.marks = marks_path;
-  figure.csv = {csv};
-  cli::plot(figure);
-  std::filesystem::remove(marks_path);
-  std::cout << "wrote " << csv << " and " << png << "\n";
-}
 }  // namespace
 
 void frame(Context& ctx, const std::string& out_dir, Sweep sweep) {
@@ -103,7 +49,8 @@ void frame(Context& ctx, const std::string& out_dir, Sweep sweep) {
       errors.push_back(relative_rms(r.frame, reference.frame));
       ms.push_back(r.ms);
     }
-    write(out_dir, "frame_resolution", settings, errors, ms, "Frame resolution (default scene)");
+    write_error_table(out_dir, "frame_resolution", "setting", settings, errors, ms, "Frame resolution (default scene)",
+                      "relative RMS luminance error");
   }
   {  // Ocean grid cell size against the finest grid.
     // Cell sizes in pixels, the finest first (the reference).
@@ -122,7 +69,8 @@ void frame(Context& ctx, const std::string& out_dir, Sweep sweep) {
       ms.push_back(r.ms);
     }
     const std::string size = std::to_string(s.width) + "x" + std::to_string(s.height);
-    write(out_dir, "ocean_grid_resolution", settings, errors, ms, "Ocean grid cell size (default scene, " + size + ")");
+    write_error_table(out_dir, "ocean_grid_resolution", "setting", settings, errors, ms,
+                      "Ocean grid cell size (default scene, " + size + ")", "relative RMS luminance error");
   }
 }
 

@@ -1,4 +1,4 @@
-// `morgana report all|sky|refraction|ocean|frame --out DIR [--quick]`: error against run time for each quality
+// `morgana report all|sky|refraction|ocean|frame|quality --out DIR [--quick]`: error against run time for each quality
 // setting, CSV + PNG into a folder.
 #include <functional>
 #include <iostream>
@@ -9,6 +9,7 @@
 #include "morgana/engine/context.hpp"
 #include "report/frame.hpp"
 #include "report/ocean.hpp"
+#include "report/quality.hpp"
 #include "report/refraction.hpp"
 #include "report/sky.hpp"
 
@@ -36,13 +37,14 @@ void add_report(CLI::App& report, const char* name, const char* description, con
 void morgana::cli::add_report_commands(CLI::App& root) {
   CLI::App& report = *root.add_subcommand("report", "Error against run time for each quality setting (CSV + PNG)");
   report.require_subcommand(1);
-  add_report(report, "all", "Every report: sky, refraction, ocean and frame", "report", "output folder",
+  add_report(report, "all", "Every report: sky, refraction, ocean, frame and quality", "report", "output folder",
              [](const std::string& out, Sweep sweep) {
                auto ctx = Context::create({});
                morgana::report::sky_texture_resolution(*ctx, out, sweep);
                morgana::report::refraction(out, sweep);
                morgana::report::write_ocean_report(*ctx, out, sweep);
                morgana::report::frame(*ctx, out, sweep);
+               morgana::report::quality(*ctx, out, sweep);
              });
   add_report(report, "sky",
              "Sky texture resolution: interpolation error of sample_sky against the CPU model vs GPU pass time", "",
@@ -62,5 +64,11 @@ void morgana::cli::add_report_commands(CLI::App& root) {
              "output folder", [](const std::string& out, Sweep sweep) {
                auto ctx = Context::create({});
                morgana::report::frame(*ctx, out, sweep);
+             });
+  add_report(report, "quality",
+             "Quality presets (low, high) against reference: error, frame ms and flicker over the named scenes",
+             "report", "output folder", [](const std::string& out, Sweep sweep) {
+               auto ctx = Context::create({});
+               morgana::report::quality(*ctx, out, sweep);
              });
 }

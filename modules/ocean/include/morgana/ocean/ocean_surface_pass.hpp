@@ -38,6 +38,9 @@ struct SurfaceFrame {
   // Water-body reflectance: L_sea = sea_colour x E_sky / pi (eq. 3.18); Bruneton 2010's (10, 40, 120)/255 x 0.1.
   glm::dvec3 sea_colour{10.0 / 2550.0, 40.0 / 2550.0, 120.0 / 2550.0};
   double foam_albedo = 0.6;        // [0, 1]
+  // Haze between the eye and the sea (aerial perspective, common/aerial_perspective.glsl): the sky's turbidity,
+  // [1, 10]; 0: none. The far sea fades into the horizon's sky.
+  double haze_turbidity = 0.0;
   double foam_jacobian = 0.3;      // waves break where the Jacobian of the choppy map falls below this, [-1, 1]
   double choppiness = 1.0;         // the waves' lambda (OceanWavesSettings), for the Jacobian's spread, [0, 4]
   double grid_cell_px = 8.0;       // quality: grid cell size in pixels, [2, 64] (8 px: ~18k triangles at 720p)
@@ -55,6 +58,7 @@ struct SurfaceOutputs {
   graph::ImageHandle hdr;    // the target with the sea drawn (alpha 0 on sea pixels, untouched elsewhere)
   graph::ImageHandle depth;  // D32 in the frame's convention: the sea's depth, the far value (or the host's) elsewhere
   std::uint32_t triangles = 0;
+  double sea_horizon = 0.0;  // rad: the apparent altitude where this sea meets the sky (the band nearest 549 nm)
 };
 
 class MORGANA_API OceanSurfacePass {
@@ -69,8 +73,9 @@ class MORGANA_API OceanSurfacePass {
   // any profile, its row nearest 549 nm is used), loads hdr_target (RGBA16F, linear radiance in the sky model's
   // units) and clears + writes depth (kSurfaceDepthFormat, same size). Its uniforms go through the staging ring.
   // Throws InputError for frame values out of range or a camera height that is not the table's observer height.
-  // Makes the pipeline of one shading ahead of the first add() that uses it (add() makes it otherwise).
-  const Pipeline& prepare(bool per_pixel_shading);
+  // Makes the pipelines a shading draws with (its own and the per-pixel underlay's) ahead of the first add() that
+  // uses them (add() makes them otherwise).
+  void prepare(bool per_pixel_shading);
 
   SurfaceOutputs add(graph::Graph& graph, Executor& executor, const OceanWavesOutputs& waves,
                      graph::ImageHandle refraction_table,
@@ -78,6 +83,7 @@ class MORGANA_API OceanSurfacePass {
                      graph::ImageHandle hdr_target, graph::ImageHandle depth, const SurfaceFrame& frame);
 
  private:
+  const Pipeline& pipeline(bool per_pixel_shading);
   void ensure_indices(std::uint32_t columns, std::uint32_t rows);
   graph::BufferHandle import_indices(graph::Graph& graph, Executor& executor);
 

@@ -93,6 +93,7 @@ struct FrameReport {
   bool rebuilt_refraction = false;
   bool rebuilt_sky_texture = false;
   bool rebuilt_ocean_spectrum = false;
+  double sea_horizon_rad = 0.0;  // apparent altitude where the frame's sea meets the sky (0 without a sea)
   bool skipped = false;  // an error skipped the frame (its message went to on_error)
   std::string error;
 };

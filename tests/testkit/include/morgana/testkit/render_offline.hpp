@@ -25,7 +25,7 @@ struct OfflineScene {
   uint32_t width = 0, height = 0;
   std::vector<float> rgba;             // linear HDR radiance; alpha 0 on sea, 1 elsewhere
   std::vector<float> view_distance_m;  // along each pixel's ray to the sea; infinity for sky
-  std::vector<float> sea;              // 1 where the ocean covered the pixel, else 0
+  std::vector<float> sea;              // 1 where the ocean's surface covered the pixel (wrote depth), else 0
   FrameReport report;
 };
 OfflineScene render_offline_scene(Context& ctx, Renderer& renderer,
