@@ -1,5 +1,7 @@
 #include "morgana/scene/quality.hpp"
 
+#include <algorithm>
+
 #include "morgana/engine/context.hpp"
 #include "morgana/engine/error.hpp"
 
@@ -40,7 +42,9 @@ Scene with_quality(const Scene& scene, Quality q) {
   Scene s = scene;
   if (s.ocean.fft_size == 0) s.ocean.fft_size = preset.fft_size;
   if (s.ocean.cascades == 0) s.ocean.cascades = preset.cascades;
-  if (s.ocean.grid_cell_px == 0.0) s.ocean.grid_cell_px = preset.grid_cell_px;
+  // Small pictures keep at least kMinimumGridRows grid rows: a 10 px cell would span a quarter of a 36-row image.
+  if (s.ocean.grid_cell_px == 0.0)
+    s.ocean.grid_cell_px = std::clamp(double(s.height) / kMinimumGridRows, 2.0, preset.grid_cell_px);
   if (s.ocean.shading == "preset") s.ocean.shading = preset.ocean_shading;
   if (s.sky.shading == "preset") s.sky.shading = preset.sky_shading;
   s.quality = quality_name(q);

@@ -1,8 +1,9 @@
 // Coverage at every view: stratified cameras over the whole allowed range (eye 0.5 m .. 2 km and above half the
 // significant wave height, pitch -89..89 deg, field of view 0.1..120 deg, any yaw) x the four profiles x winds
 // 0/10/30 m/s, at low and high, 64x36. Every pixel whose ray lies below the frame's sea horizon must be sea
-// (the EXR's `sea` AOV); sea above it (crests over the line) is counted. A subset is also rendered at `reference`:
-// no row of the sea may differ from it by more than 50% in mean luminance (a wrongly coloured band).
+// (the EXR's `sea` AOV: the ocean wrote its depth); sea above it (crests over the line) is counted. A subset is also
+// rendered at `reference` on the same waves: no row of the sea may differ from it by more than 50% in mean
+// luminance (a wrongly coloured band).
 // MORGANA_COVERAGE_CAMERAS sets the number of cameras: 120 in the default run (10 per profile and wind), 504 in the
 // `slow` one (ctest -L slow: 42 per profile and wind).
 #include <gtest/gtest.h>
@@ -172,8 +173,13 @@ TEST_F(ViewCoverage, EveryPixelBelowTheSeaHorizonIsSeaAtEveryViewAndPreset) {
       crests += cov.crests;
       // Every 12th camera (one per block and quality) against the reference preset.
       if (k % 12 == 0 && cov.below > 0) {
+        // The reference's shading, grid and sky on the preset's own wave field (the same waves: a telephoto view
+        // of another realisation would differ by its glitter, not by an error).
+        Scene reference_scene = scene_of(c, "reference");
+        reference_scene.ocean.fft_size = renderer.drawn_scene().ocean.fft_size;
+        reference_scene.ocean.cascades = renderer.drawn_scene().ocean.cascades;
         Renderer reference_renderer(ctx);
-        reference_renderer.set_scene(scene_of(c, "reference"));
+        reference_renderer.set_scene(reference_scene);
         const auto reference = morgana::scene::render_offline_scene(ctx, reference_renderer);
         const double row_error = worst_row(frame, reference);
         EXPECT_LE(row_error, 0.5) << quality << ": " << describe(c);

@@ -1,8 +1,8 @@
 // The extreme-case sweep: ≥1000 combinations of turbidity, albedo, sun −18..90°, wind 0..40 m/s, every
 // profile, observer 0..2000 m and time up to 1e7 s, rendered small on lavapipe in linear HDR: no NaN/Inf pixel and
 // no validation message. Profile and observer height change in the outer loops, so tables rebuild rarely. An eye
-// among the crests (below half the significant wave height: 0.5 and 5 m in a 40 m/s gale) is refused by
-// set_scene with an error naming the wave height, and counted.
+// among the crests (below half the significant wave height) is refused by set_scene with an error naming the wave
+// height, and counted (0.5 m from 7 m/s on, 5 m in the gale).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -45,7 +45,7 @@ TEST_F(ExtremeSweep, NoNonFinitePixelAndNoValidationMessage) {
           renderer.set_scene(s);
         } catch (const morgana::InputError& e) {
           EXPECT_NE(std::string(e.what()).find("significant wave height"), std::string::npos) << e.what();
-          EXPECT_GE(s.ocean.wind_speed_mps, 40.0) << e.what();
+          EXPECT_LT(observer, 100.0) << e.what();
           ++refused;
           continue;
         }

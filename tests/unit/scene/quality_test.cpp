@@ -10,7 +10,7 @@
 using namespace morgana::scene;
 
 TEST(Quality, EachPresetFillsTheSettingsTheSceneLeavesOpen) {
-  const Scene open = parse_scene("{}", "s.json");
+  const Scene open = parse_scene("{}", "s.json");  // 1280x720
   EXPECT_FALSE(open.quality.has_value());
   const Scene low = with_quality(open, Quality::low);
   EXPECT_EQ(low.ocean.fft_size, 128u);
@@ -33,6 +33,18 @@ TEST(Quality, EachPresetFillsTheSettingsTheSceneLeavesOpen) {
     EXPECT_NO_THROW(validate_scene(s));
     EXPECT_EQ(waves_settings(s.ocean).size, s.ocean.fft_size);
   }
+}
+
+TEST(Quality, SmallPicturesKeepThirtySixGridRows) {
+  Scene small = parse_scene(R"({"width": 160, "height": 90})", "s.json");
+  EXPECT_DOUBLE_EQ(with_quality(small, Quality::low).ocean.grid_cell_px, 2.5);
+  EXPECT_DOUBLE_EQ(with_quality(small, Quality::reference).ocean.grid_cell_px, 2.0);
+  small.height = 36;
+  EXPECT_DOUBLE_EQ(with_quality(small, Quality::high).ocean.grid_cell_px, 2.0);
+  small.height = 360;
+  EXPECT_DOUBLE_EQ(with_quality(small, Quality::low).ocean.grid_cell_px, 10.0);
+  small.ocean.grid_cell_px = 16.0;  // given: kept
+  EXPECT_DOUBLE_EQ(with_quality(small, Quality::low).ocean.grid_cell_px, 16.0);
 }
 
 TEST(Quality, AnExplicitKeyBeatsThePreset) {

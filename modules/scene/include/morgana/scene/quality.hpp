@@ -21,6 +21,9 @@ enum class Quality {
   reference,  // every approximation off that the passes offer: 512² x 4, 2 px cells per pixel, per-pixel sky
 };
 
+// Pictures under kMinimumGridRows x the preset's cell (the scene's height) get finer cells, down to 2 px.
+inline constexpr double kMinimumGridRows = 36.0;
+
 // The values a preset gives the settings a scene leaves to it.
 struct QualitySettings {
   uint32_t fft_size;
