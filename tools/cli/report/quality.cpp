@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "morgana/engine/error.hpp"
+#include "morgana/scene/quality.hpp"
 #include "morgana/scene/renderer.hpp"
 #include "report/rendered.hpp"
 
@@ -53,7 +54,8 @@ std::vector<double> flicker(Context& ctx, scene::Scene s, int frames) {
           const double below = frame.report.sea_horizon_rad -
                                std::asin(camera.ray({(x + 0.5) / frame.width, (y + 0.5) / frame.height}).z);
           for (size_t b = 0; b < std::size(kBands); ++b)
-            if (below > kBands[b].top_deg * M_PI / 180.0 && below <= kBands[b].bottom_deg * M_PI / 180.0) {
+            if (frame.rgba[4 * i + 3] == 0.0f && below > kBands[b].top_deg * M_PI / 180.0 &&
+                below <= kBands[b].bottom_deg * M_PI / 180.0) {
               change[b] += std::abs(luminance(frame.rgba, i) - luminance(last.rgba, i));
               level[b] += luminance(frame.rgba, i);
             }
@@ -67,11 +69,23 @@ std::vector<double> flicker(Context& ctx, scene::Scene s, int frames) {
 }
 }  // namespace
 
+// The reference a preset is measured against: `reference` on the preset's own wave field (its FFT size and
+// cascades), so the error is that of its shading, grid and sky lookup and not the difference between two random
+// seas (a 512² sea is another realisation).
+scene::Scene reference_on_the_waves_of(scene::Scene s, const char* preset) {
+  s.quality = preset;
+  const scene::Scene drawn = scene::with_quality(s, scene::scene_quality(s, scene::Quality::low));
+  s.quality = "reference";
+  s.ocean.fft_size = drawn.ocean.fft_size;
+  s.ocean.cascades = drawn.ocean.cascades;
+  return s;
+}
+
 void quality(Context& ctx, const std::string& out_dir, Sweep sweep) {
   std::filesystem::create_directories(out_dir);
   const bool quick = sweep == Sweep::quick;
   const uint32_t width = quick ? 64 : 320, height = quick ? 36 : 180;
-  const int frames = quick ? 1 : 3;
+  const int frames = quick ? 1 : 3, flicker_frames = quick ? 4 : 16;
   const std::vector<std::string> names =
       quick ? std::vector<std::string>{"default", "storm"} : scene::builtin_names();
 
@@ -84,16 +98,16 @@ void quality(Context& ctx, const std::string& out_dir, Sweep sweep) {
     scene::Scene s = scene::builtin_scene(name);
     s.width = width;
     s.height = height;
-    std::vector<Rendered> rendered;
-    for (const char* preset : kPresets) {
-      s.quality = preset;
-      rendered.push_back(render(ctx, s, frames));
-    }
-    for (size_t p = 0; p < rendered.size(); ++p) {
-      const double error = mean_relative_error(rendered[p].frame, rendered.back().frame);
-      per_scene << name << "," << kPresets[p] << "," << error << "," << rendered[p].ms << "\n";
+    for (size_t p = 0; p < std::size(kPresets); ++p) {
+      s.quality = kPresets[p];
+      const Rendered rendered = render(ctx, s, frames);
+      const bool reference = p + 1 == std::size(kPresets);
+      const double error =
+          reference ? 0.0
+                    : mean_relative_error(rendered.frame, render(ctx, reference_on_the_waves_of(s, kPresets[p]), 1).frame);
+      per_scene << name << "," << kPresets[p] << "," << error << "," << rendered.ms << "\n";
       errors[p] += error / double(names.size());
-      ms[p] += rendered[p].ms / double(names.size());
+      ms[p] += rendered.ms / double(names.size());
     }
   }
   per_scene.close();
@@ -109,17 +123,14 @@ void quality(Context& ctx, const std::string& out_dir, Sweep sweep) {
   scene::Scene s = scene::builtin_scene("default");
   s.width = width;
   s.height = height;
-  std::vector<std::vector<double>> per_preset;
-  for (const char* preset : kPresets) {
-    s.quality = preset;
-    per_preset.push_back(flicker(ctx, s, quick ? 4 : 16));
+  for (size_t p = 0; p + 1 < std::size(kPresets); ++p) {
+    s.quality = kPresets[p];
+    const std::vector<double> preset = flicker(ctx, s, flicker_frames);
+    const std::vector<double> reference = flicker(ctx, reference_on_the_waves_of(s, kPresets[p]), flicker_frames);
+    for (size_t b = 0; b < std::size(kBands); ++b)
+      out << kPresets[p] << "," << kBands[b].top_deg << "-" << kBands[b].bottom_deg << " deg," << preset[b] << ","
+          << (reference[b] > 0.0 ? preset[b] / reference[b] : 0.0) << "\n";
   }
-  for (size_t p = 0; p < per_preset.size(); ++p)
-    for (size_t b = 0; b < std::size(kBands); ++b) {
-      const double reference = per_preset.back()[b];
-      out << kPresets[p] << "," << kBands[b].top_deg << "-" << kBands[b].bottom_deg << " deg," << per_preset[p][b]
-          << "," << (reference > 0.0 ? per_preset[p][b] / reference : 0.0) << "\n";
-    }
   std::cout << "wrote " << scenes_csv << " and " << flicker_csv << "\n";
 }
 
