@@ -69,16 +69,10 @@ void validate(const Scene& s) {
 }
 
 namespace {
-// Eyes among the crests (lower than Hs/2) would look at the sea from inside the waves, which the projected grid
-// does not handle.
 void require_eye_above_waves(const PreparedScene& prepared, double eye_height_m, const std::string& name) {
-  const double lowest = 0.5 * prepared.significant_wave_height_m;
-  if (eye_height_m < lowest)
-    throw InputError(name + ": " + std::to_string(eye_height_m) + " m is below half the significant wave height (Hs " +
-                     std::to_string(prepared.significant_wave_height_m) + " m at ocean.wind_speed_mps " +
-                     std::to_string(prepared.wave_spectrum.wind_speed_mps) +
-                     "): views among the crests are not handled; the eye must be at least " + std::to_string(lowest) +
-                     " m above the mean sea");
+  const std::string problem =
+      eye_among_the_crests(eye_height_m, prepared.lowest_eye_height_m, prepared.wave_spectrum.wind_speed_mps);
+  if (!problem.empty()) throw InputError(name + ": " + problem);
 }
 }  // namespace
 
@@ -97,13 +91,13 @@ PreparedScene prepare(const Scene& s, const PreparedScene* previous) {
   prepared.profile.latitude_deg = s.sun.date_utc ? s.sun.latitude_deg : s.atmosphere.latitude_deg;
   prepared.table_settings = {};
   if (!s.atmosphere.bands_nm.empty()) prepared.table_settings.bands_nm = s.atmosphere.bands_nm;
+  // Hs costs a quadrature: kept while the sea does not change (set_scene may come every frame).
   ocean::SpectrumParams spectrum = wave_spectrum(s.ocean);
   if (!s.ocean.enabled) spectrum.wind_speed_mps = 0.0;
   const bool same_sea = previous && previous->wave_spectrum.kind == spectrum.kind &&
                         previous->wave_spectrum.wind_speed_mps == spectrum.wind_speed_mps &&
                         previous->wave_spectrum.fetch_km == spectrum.fetch_km;
-  prepared.significant_wave_height_m = same_sea ? previous->significant_wave_height_m
-                                                : ocean::Spectrum(spectrum).significant_wave_height_m();
+  prepared.lowest_eye_height_m = same_sea ? previous->lowest_eye_height_m : lowest_eye_height_m(s.ocean);
   prepared.wave_spectrum = spectrum;
   require_eye_above_waves(prepared, s.camera.height_m, "camera.height_m");
   return prepared;

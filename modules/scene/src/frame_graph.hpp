@@ -47,7 +47,7 @@ struct PreparedScene {
   atmosphere::Profile profile;
   atmosphere::TableSettings table_settings;  // all but the observer height
   ocean::SpectrumParams wave_spectrum;       // the sea's (0 m/s with no ocean)
-  double significant_wave_height_m = 0.0;    // its Hs: eyes lower than Hs/2 are among the crests (refused)
+  double lowest_eye_height_m = 0.0;          // Hs/2: eyes lower are among the crests (refused)
 };
 // validate() plus everything a scene names: the date, the profile (file or built-in, read unless `previous`
 // already holds it), the enums.

@@ -12,6 +12,7 @@
 #include "morgana/engine/json_lines.hpp"
 #include "morgana/scene/scene.hpp"
 #include "morgana/scene/scene_schema.hpp"
+#include "morgana/scene/scene_waves.hpp"
 
 namespace morgana::scene {
 
@@ -135,6 +136,10 @@ Scene parse_scene(const std::string& text, const std::string& source) {
     r.fail("/sun/date_utc", "give either date_utc (with latitude_deg, longitude_deg) or elevation_deg/azimuth_deg");
   if (s.tonemap.auto_exposure && std::abs(s.tonemap.ev) > 10.0)
     r.fail("/tonemap/ev", "an exposure compensation (auto_exposure) must lie in [-10, 10]");
+  if (const std::string problem =
+          eye_among_the_crests(s.camera.height_m, lowest_eye_height_m(s.ocean), s.ocean.wind_speed_mps);
+      !problem.empty())
+    r.fail("/camera/height_m", problem);
   return s;
 }
 

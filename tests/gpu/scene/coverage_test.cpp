@@ -15,7 +15,6 @@
 
 #include "gpu_test.hpp"
 #include "morgana/atmosphere/profiles.hpp"
-#include "morgana/ocean/spectrum.hpp"
 #include "morgana/scene/renderer.hpp"
 #include "morgana/scene/scene_waves.hpp"
 #include "morgana/testkit/render_offline.hpp"
@@ -41,8 +40,7 @@ double lowest_eye(double wind) {
   Scene s;
   s.ocean.wind_speed_mps = wind;
   s.ocean.fetch_km = kFetchKm;
-  const double hs = morgana::ocean::Spectrum(morgana::scene::wave_spectrum(s.ocean)).significant_wave_height_m();
-  return std::max(0.5, 0.5 * hs * 1.01);
+  return std::max(0.5, morgana::scene::lowest_eye_height_m(s.ocean) * 1.01);
 }
 
 // 12 blocks (profile x wind) of stratified cameras: pitch and log(fov) stratified in the block, eye heights

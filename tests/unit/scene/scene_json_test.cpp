@@ -61,6 +61,14 @@ TEST(SceneJson, UnknownKeysWrongTypesAndSyntaxAreErrors) {
   EXPECT_NE(error_of("{\"width\": 1e300}").find("width"), std::string::npos);
 }
 
+TEST(SceneJson, AnEyeAmongTheCrestsNamesTheFileLineAndWaveHeight) {
+  const std::string error = error_of("{\n \"ocean\": {\"wind_speed_mps\": 30},\n \"camera\": {\"height_m\": 2}\n}");
+  EXPECT_EQ(error.rfind("s.json:3: camera.height_m: 2 m is below half the significant wave height (Hs ", 0), 0u) << error;
+  EXPECT_NE(error.find("at ocean.wind_speed_mps 30"), std::string::npos) << error;
+  EXPECT_EQ(error_of(R"({"ocean": {"wind_speed_mps": 30, "enabled": false}, "camera": {"height_m": 2}})"), "");
+  EXPECT_EQ(error_of(R"({"ocean": {"wind_speed_mps": 0}, "camera": {"height_m": 0.5}})"), "");
+}
+
 TEST(SceneJson, UnknownSceneNameListsBuiltins) {
   try {
     morgana::scene::load_scene("/no/such/scene.json");

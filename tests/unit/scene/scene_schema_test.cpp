@@ -25,8 +25,10 @@ std::string file_with(const SceneField& field, const json& value) {
     root[std::string(field.key)] = value;
   else
     root[std::string(field.key.substr(0, dot))][std::string(field.key.substr(dot + 1))] = value;
-  // The one rule across keys: with automatic exposure, ev is a compensation within [-10, 10].
+  // The rules across keys: with automatic exposure, ev is a compensation within [-10, 10]; the eye must be above
+  // half the significant wave height (a calm sea lets it down to the table's 0.5 m).
   if (field.key == "tonemap.ev") root["tonemap"]["auto_exposure"] = false;
+  if (field.key == "camera.height_m") root["ocean"]["wind_speed_mps"] = 0;
   return root.dump();
 }
 
