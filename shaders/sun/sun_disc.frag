@@ -16,6 +16,7 @@
 layout(push_constant) uniform DiscPush {
   CameraGpu camera;  // position.w: pixel angular size (rad)
   SunDisc sun;       // std430: 12 bytes at offset 64; the quad's rectangle follows at 80 (sun_disc.vert)
+  float pre_exposure;  // radiance factor (Renderer::pre_exposure)
 } pc;
 
 layout(location = 0) in vec2 uv;
@@ -23,5 +24,5 @@ layout(location = 0) out vec4 colour;
 
 void main() {
   vec3 direction = camera_ray(pc.camera, uv);
-  colour = vec4(sun_image_radiance(direction, pc.sun, pc.camera.position.w), 0.0);
+  colour = vec4(sun_image_radiance(direction, pc.sun, pc.camera.position.w) * pc.pre_exposure, 0.0);
 }

@@ -15,7 +15,7 @@ layout(set = 0, binding = 0) uniform sampler2D sky_texture;
 layout(push_constant) uniform SkyPush {
   CameraGpu camera;
   vec4 sun_direction;   // xy: unit horizontal vector towards the sun's azimuth (the texture is in the sun's frame)
-  vec4 sea;             // x: sin(sea horizon altitude of the green band)
+  vec4 sea;             // x: sin(sea horizon altitude of the green band), y: pre-exposure (radiance factor)
 } pc;
 
 layout(location = 0) in vec2 uv;
@@ -25,5 +25,5 @@ void main() {
   vec3 direction = camera_ray(pc.camera, uv);
   vec2 size = vec2(textureSize(sky_texture, 0));
   vec3 sky = textureLod(sky_texture, sky_param_texcoord(sun_sky_param(direction, pc.sun_direction.xy), size), 0.0).rgb;
-  colour = vec4(sky, direction.z >= pc.sea.x ? 1.0 : 0.0);
+  colour = vec4(sky * pc.sea.y, direction.z >= pc.sea.x ? 1.0 : 0.0);
 }

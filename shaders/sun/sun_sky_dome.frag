@@ -6,10 +6,10 @@ layout(push_constant) uniform SkyDomePush {
   vec4 sun;
   ivec4 grid;
   ivec4 windows;
-  vec4 skirt;
+  vec4 skirt;  // x: the dome's skirt, y: pre-exposure (radiance factor)
 } pc;
 
 layout(location = 0) in vec4 radiance_height;
 layout(location = 0) out vec4 colour;
 
-void main() { colour = vec4(radiance_height.rgb, radiance_height.a >= pc.sun.w ? 1.0 : 0.0); }
+void main() { colour = vec4(radiance_height.rgb * pc.skirt.y, radiance_height.a >= pc.sun.w ? 1.0 : 0.0); }

@@ -56,22 +56,23 @@ void write_png(const std::string& path, const Image8& image) {
   write(path, image.width, image.height, OIIO::TypeDesc::UINT8, image.rgba.data());
 }
 
-void write_exr(const std::string& path, const ImageF& image, const std::vector<Channel>& extra) {
+void write_exr(const std::string& path, const ImageF& image, const std::vector<Channel>& extra,
+               const std::vector<std::pair<std::string, std::string>>& attributes) {
   if (extra.empty()) return write(path, image.width, image.height, OIIO::TypeDesc::HALF, image.rgba.data());
   check_writable(path);
   const size_t pixels = size_t(image.width) * image.height, channels = 4 + extra.size();
-  OIIO::ImageSpec spec(int(image.width), int(image.height), int(channels), OIIO::TypeDesc::HALF);
-  spec.channelformats.assign(channels, OIIO::TypeDesc::HALF);
+  // Floats throughout: absolute radiance (the sun's disc) and distances overflow a half.
+  OIIO::ImageSpec spec(int(image.width), int(image.height), int(channels), OIIO::TypeDesc::FLOAT);
   std::vector<float> interleaved(pixels * channels);
   for (size_t i = 0; i < pixels; ++i)
     for (size_t c = 0; c < 4; ++c) interleaved[i * channels + c] = image.rgba[4 * i + c];
   for (size_t e = 0; e < extra.size(); ++e) {
     if (extra[e].values.size() != pixels) throw Error("write_exr: channel " + extra[e].name + " has the wrong size");
     spec.channelnames[4 + e] = extra[e].name;
-    spec.channelformats[4 + e] = OIIO::TypeDesc::FLOAT;  // distances in metres overflow a half
     for (size_t i = 0; i < pixels; ++i) interleaved[i * channels + 4 + e] = extra[e].values[i];
   }
   spec.attribute("compression", "zip");
+  for (const auto& [name, text] : attributes) spec.attribute(name, text);
   auto out = OIIO::ImageOutput::create(path);
   if (!out) throw InputError("cannot write " + path + ": " + OIIO::geterror());
   if (!out->open(path, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, interleaved.data()) || !out->close())

@@ -2,6 +2,7 @@
 // Image files for the tools and tests (OpenImageIO): PNG for tone-mapped pictures, EXR for linear HDR.
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace morgana::io {
@@ -27,8 +28,9 @@ struct Channel {
 
 // Throws morgana::InputError naming the path when it can't be written / read.
 void write_png(const std::string& path, const Image8& image);
-// RGBA as half floats, then the extra channels as floats.
-void write_exr(const std::string& path, const ImageF& image, const std::vector<Channel>& extra = {});
+// RGBA as half floats; with extra channels, everything as floats, and `attributes` (name, text) in the header.
+void write_exr(const std::string& path, const ImageF& image, const std::vector<Channel>& extra = {},
+               const std::vector<std::pair<std::string, std::string>>& attributes = {});
 Image8 read_png(const std::string& path);
 ImageF read_exr(const std::string& path);  // any channel count, as RGBA float
 std::vector<float> read_exr_channel(const std::string& path, const std::string& name);  // InputError when absent

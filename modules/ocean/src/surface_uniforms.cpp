@@ -35,6 +35,7 @@ void validate_frame(const SurfaceFrame& f, const atmosphere::RefractionTable& ta
   require_range("choppiness", f.choppiness, 0, 4);
   require_range("grid cell (px)", f.grid_cell_px, 2, 64);
   if (f.haze_turbidity != 0.0) require_range("haze turbidity (0: none)", f.haze_turbidity, 1, 10);
+  require_range("pre-exposure", f.pre_exposure, 1e-12, 1);
   require_range("sun direction (length)", glm::length(f.sun_direction), 0.999, 1.001);
   const double h0 = table.settings.observer_height_m;
   // A real-time host's table may be a neighbouring height step while the exact one builds (TableLibrary).
@@ -134,6 +135,7 @@ SurfaceSetup surface_setup(const OceanWavesOutputs& waves, const atmosphere::Ref
       u.haze_aerosol[c] = float(glsl::haze_aerosol_coefficient(sky::kHazeRgbNm[c], frame.haze_turbidity));
     }
   }
+  u.underlay = {0.0f, 0.0f, float(frame.pre_exposure), 0.0f};
   u.haze_rayleigh.w = float(glsl::HAZE_RAYLEIGH_SCALE_HEIGHT_M);
   u.haze_aerosol.w = float(glsl::HAZE_AEROSOL_SCALE_HEIGHT_M);
 
@@ -143,7 +145,7 @@ SurfaceSetup surface_setup(const OceanWavesOutputs& waves, const atmosphere::Ref
   setup.underlay.grid_cell_angle = float(coarse.cell_angle);
   setup.underlay.grid_origin_uv = {float(coarse.u0), float(coarse.v0)};
   setup.underlay.grid_step_uv = {float(coarse.du), float(coarse.dv)};
-  setup.underlay.underlay = {1.0f, frame.reversed_z ? 1e-30f : std::nextafter(1.0f, 0.0f), 0.0f, 0.0f};
+  setup.underlay.underlay = {1.0f, frame.reversed_z ? 1e-30f : std::nextafter(1.0f, 0.0f), u.underlay.z, 0.0f};
   setup.underlay_vertices = coarse.rows > 1 ? (coarse.columns - 1) * (coarse.rows - 1) * 6 : 0;
   return setup;
 }

@@ -41,14 +41,20 @@ tonemap::Settings tonemap_settings(const Tonemap& t) {
 // reference air mass): a mirage's lower rows are dimmer than the disc but still far above the sky around it.
 constexpr double kSunMeterFraction = 1.0 / 64.0;
 
+// The display reads pre-exposed radiance: its cd/m^2 per unit is luminance_scale / pre-exposure (the metering
+// threshold is in cd/m^2, so it stays).
 tonemap::Settings frame_tonemap_settings(const Scene& scene, double sun_true_elevation) {
   tonemap::Settings s = tonemap_settings(scene.tonemap);
   if (scene.tonemap.meter_excludes_sun && s.auto_exposure) {
     const glm::dvec3 disc = ocean::sun_light(scene.sky.turbidity, sun_true_elevation).radiance;
     s.meter_max_luminance = kSunMeterFraction * s.luminance_scale * glsl::luminance_rec709(disc);
   }
+  s.luminance_scale /= frame_pre_exposure(scene);
   return s;
 }
+
+// Half of RGBA16F's largest value: the disc's brightest band and the sky it is added to stay below it.
+constexpr double kHdrHeadroom = 32752.0;
 
 sun::SkyShading sky_shading(const std::string& name) {
   if (name == "dome") return sun::SkyShading::dome;
@@ -133,6 +139,17 @@ SunPosition sun_position(const Scene& s) {
   return {glm::radians(std::clamp(degrees, -18.0, 90.0)), glm::radians(s.sun.azimuth_deg)};
 }
 
+double frame_pre_exposure(const Scene& scene) {
+  // A bound on the brightest image of the disc without its table: the disc's centre seen kBrightestLift higher than
+  // its true elevation (less air on the way; refraction lifts the images of a setting sun by 0.5 degrees in the
+  // standard atmosphere and up to ~1 degree in the built-in ducts and mirages).
+  constexpr double kBrightestLift = 0.035;  // rad, 2 degrees
+  const double elevation = std::min(sun_position(scene).elevation + kBrightestLift, glm::radians(90.0));
+  const glm::dvec3 disc = ocean::sun_light(scene.sky.turbidity, elevation).radiance;
+  const double brightest = std::max({disc.r, disc.g, disc.b});
+  return brightest > kHdrHeadroom ? kHdrHeadroom / brightest : 1.0;
+}
+
 morgana::Camera view_camera(const Scene& scene, const PreparedScene& prepared, VkExtent2D extent,
                             const std::optional<morgana::Camera>& host) {
   if (!host) {
@@ -175,8 +192,9 @@ SceneImages build_scene(graph::Graph& g, Executor& executor, FrameModules& m, co
   const graph::ImageHandle sky_texture = m.sky_texture.add(g, cooked);
   m.sky_texture.bind(executor);
   report.rebuilt_sky_texture = m.sky_texture.rewritten();
+  const double pre_exposure = frame_pre_exposure(scene);
   const sun::SunFrame sun_frame{camera.gpu(), sun_true.elevation, sun_true.azimuth, scene.sky.turbidity,
-                                sky_shading(scene.sky.shading)};
+                                sky_shading(scene.sky.shading), pre_exposure};
   images.hdr = m.sun.add(g, table_image, sky_texture, m.sky.sampler(), images.hdr, sun_frame);
 
   if (scene.ocean.enabled) {
@@ -192,6 +210,7 @@ SceneImages build_scene(graph::Graph& g, Executor& executor, FrameModules& m, co
     surface.sun = ocean::sun_light(scene.sky.turbidity, sun_true.elevation);
     surface.sky_irradiance = ocean::sky_irradiance(cooked);
     surface.haze_turbidity = scene.sky.turbidity;
+    surface.pre_exposure = pre_exposure;
     surface.grid_cell_px = scene.ocean.grid_cell_px;
     surface.per_pixel_shading = scene.ocean.shading == "pixel";
     const ocean::SurfaceOutputs sea = m.surface.add(g, executor, waves, table_image, sky_texture, m.sky.sampler(),

@@ -61,6 +61,9 @@ struct SunPosition {
   double elevation, azimuth;
 };
 SunPosition sun_position(const Scene& scene);
+// The factor the frame's radiance is written to the HDR target with (Renderer::pre_exposure): 1, or less when the
+// sun's disc would come within a factor 2 of RGBA16F's largest value (65504), so that it never clips.
+double frame_pre_exposure(const Scene& scene);
 
 // The camera of one view: the host's (validated; its pixel height set to the target's) or the scene's at the
 // target's size.

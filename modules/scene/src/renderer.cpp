@@ -292,7 +292,7 @@ void Renderer::record_display(VkCommandBuffer cmd, const DisplaySource& source, 
   m.execute(cmd, g, plan, time ? m.display_timers[slot].get() : nullptr);
 }
 
-double Renderer::pre_exposure() const { return 1.0; }
+double Renderer::pre_exposure() const { return frame_pre_exposure(impl_->scene); }
 
 tonemap::Stats Renderer::exposure() const { return impl_->modules.tonemapper.stats(); }
 

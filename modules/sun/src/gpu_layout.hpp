@@ -27,7 +27,7 @@ static_assert(sizeof(SunTableStd140) == 80 + 64 * kMaxBands);
 struct SkyPush {
   CameraGpu camera;
   glm::vec4 sun_direction;  // xy: unit horizontal vector towards the sun
-  glm::vec4 sea;  // x: sin(sea horizon of the green band)
+  glm::vec4 sea;  // x: sin(sea horizon of the green band), y: pre-exposure
 };
 static_assert(sizeof(SkyPush) == 96);
 
@@ -36,7 +36,7 @@ struct SkyDomePush {
   glm::vec4 sun;     // xy: unit horizontal vector towards the sun; z: sea horizon (rad); w: its sine
   glm::ivec4 grid;     // DomeGrid: column count, first column, fine columns, first row
   glm::ivec4 windows;  // xyz: DomeGrid::row_windows
-  glm::vec4 skirt;     // x: DomeGrid::skirt
+  glm::vec4 skirt;     // x: DomeGrid::skirt, y: pre-exposure
 };
 static_assert(sizeof(SkyDomePush) == 128);  // the push-constant size every Vulkan device has
 
@@ -46,7 +46,7 @@ struct SunDiscGpu {
 struct DiscPush {
   CameraGpu camera;
   SunDiscGpu sun;
-  float unused;    // sun_disc.vert's rectangle starts at 80
+  float pre_exposure;  // radiance factor; sun_disc.vert's rectangle starts at 80
   glm::vec4 rect;  // u0, v0, u1, v1: the quad sun_disc.vert draws
 };
 static_assert(sizeof(DiscPush) == 96);

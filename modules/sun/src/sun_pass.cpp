@@ -106,6 +106,7 @@ graph::ImageHandle SunPass::add(graph::Graph& graph, graph::ImageHandle refracti
   require_range("sun_elevation (rad)", frame.sun_elevation, -M_PI / 2, M_PI / 2);
   require_range("turbidity", frame.turbidity, 1.0, 10.0);
   require_range("sun_azimuth (rad)", frame.sun_azimuth, -4.0 * M_PI, 4.0 * M_PI);
+  require_range("pre_exposure", frame.pre_exposure, 1e-12, 1.0);
   for (const glm::vec4& axis : {frame.camera.centre_ray, frame.camera.right, frame.camera.up})
     if (!std::isfinite(axis.x) || !std::isfinite(axis.y) || !std::isfinite(axis.z) || glm::length(glm::vec3(axis)) == 0.0f)
       throw InputError("camera: its forward, right and up axes must be finite and non-zero (Camera::gpu())");
@@ -113,7 +114,7 @@ graph::ImageHandle SunPass::add(graph::Graph& graph, graph::ImageHandle refracti
   const double sea_horizon = table_->sea_horizon[green_band(table_->bands_nm)];
   const glm::vec2 towards_sun(std::sin(frame.sun_azimuth), std::cos(frame.sun_azimuth));
   const SkyPush pixel_push{frame.camera, glm::vec4(towards_sun, 0.0f, 0.0f),
-                           glm::vec4(float(std::sin(sea_horizon)), 0.0f, 0.0f, 0.0f)};
+                           glm::vec4(float(std::sin(sea_horizon)), float(frame.pre_exposure), 0.0f, 0.0f)};
   const DomeGrid dome = visible_dome_grid(frame.camera, frame.sun_azimuth, frame.sun_elevation, sea_horizon,
                                          int(sky::kSkyTextureWidth), int(sky::kSkyTextureHeight));
   // A wide view's dome has more triangles than a pixel sample costs (sun_pass.hpp).
@@ -121,11 +122,13 @@ graph::ImageHandle SunPass::add(graph::Graph& graph, graph::ImageHandle refracti
                          (frame.sky_shading == SkyShading::automatic && dome.cells() > kDomeMaxCells);
   const SkyDomePush dome_push{frame.camera, glm::vec4(towards_sun, float(sea_horizon), float(std::sin(sea_horizon))),
                               glm::ivec4(dome.column_count, dome.first_column, dome.fine_columns, dome.first_row),
-                              glm::ivec4(dome.row_windows, 0), glm::vec4(float(dome.skirt), 0.0f, 0.0f, 0.0f)};
+                              glm::ivec4(dome.row_windows, 0),
+                              glm::vec4(float(dome.skirt), float(frame.pre_exposure), 0.0f, 0.0f)};
   const uint32_t dome_vertices = uint32_t(6 * dome.cells());
   const ScreenRect disc = screen_rect(frame.camera, apparent_extent(frame));
   const DiscPush disc_push{
-      frame.camera, {float(frame.sun_elevation), float(frame.sun_azimuth), float(sky::kSolarRadius)}, 0.0f, glm::vec4(0.0f)};
+      frame.camera, {float(frame.sun_elevation), float(frame.sun_azimuth), float(sky::kSolarRadius)},
+      float(frame.pre_exposure), glm::vec4(0.0f)};
   const SunTableStd140 block = disc.empty() ? SunTableStd140{} : table_block(*table_, bands_);
   graph.add_pass(
       disc.empty() ? "sun.sky" : "sun.sky+disc", graph::PassKind::Graphics,

@@ -4,9 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <glm/glm.hpp>
+#include <iostream>
 
 #include "golden.hpp"
 #include "gpu_test.hpp"
+#include "morgana/ocean/surface_light.hpp"
 #include "morgana/scene/renderer.hpp"
 #include "morgana/testkit/render_offline.hpp"
 
@@ -153,4 +156,47 @@ TEST_F(Frame, LinearHdrOutputIsFiniteRadiance) {
   EXPECT_FALSE(ran(renderer, "tonemap"));
 }
 
+}  // namespace
+
+namespace {
+// The pre-exposure keeps every named scene (and a sun looked at high in the sky) inside RGBA16F, and the radiance
+// divided back out is the model's: the disc's colour survives instead of clipping to the format's maximum.
+class PreExposure : public morgana::test::GpuTest {};
+
+TEST_F(PreExposure, NothingClipsAndTheDiscKeepsTheModelsColour) {
+  std::vector<Scene> scenes;
+  for (const std::string& name : morgana::scene::builtin_names()) scenes.push_back(morgana::scene::builtin_scene(name));
+  Scene high_sun = morgana::scene::builtin_scene("noon");  // looking at the disc, 30 degrees up, 2 degrees wide
+  high_sun.sun.elevation_deg = 30.0;
+  high_sun.camera.pitch_deg = 30.0;
+  high_sun.camera.fov_deg = 2.0;
+  scenes.push_back(high_sun);
+  for (Scene s : scenes) {
+    s.quality = "high";
+    s.width = 160;
+    s.height = 90;
+    Renderer renderer(ctx);
+    renderer.set_scene(s);
+    const auto frame = morgana::scene::render_offline_scene(ctx, renderer);
+    double stored_max = 0.0;
+    size_t brightest = 0;
+    for (size_t i = 0; i < frame.rgba.size(); i += 4) {
+      ASSERT_TRUE(std::isfinite(frame.rgba[i]) && std::isfinite(frame.rgba[i + 1])) << s.name;
+      const double m = std::max({frame.rgba[i], frame.rgba[i + 1], frame.rgba[i + 2]}) * frame.pre_exposure;
+      if (m > stored_max) stored_max = m, brightest = i;
+    }
+    EXPECT_LT(stored_max, 60000.0) << s.name << ": the HDR target's maximum";
+    EXPECT_GT(frame.pre_exposure, 0.0);
+    EXPECT_LE(frame.pre_exposure, 1.0);
+    if (s.camera.pitch_deg == 30.0) {
+      const glm::dvec3 model = morgana::ocean::sun_light(s.sky.turbidity, glm::radians(30.0)).radiance;
+      const double red_over_green = frame.rgba[brightest] / frame.rgba[brightest + 1];
+      EXPECT_NEAR(red_over_green / (model.r / model.g), 1.0, 0.02) << "the disc's R/G against the model's";
+      EXPECT_GT(frame.rgba[brightest], 65504.0) << "the absolute radiance exceeds what RGBA16F holds";
+      EXPECT_LT(frame.pre_exposure, 1.0);
+      std::cout << "pre-exposure " << frame.pre_exposure << ", disc R/G " << red_over_green << " (model "
+                << model.r / model.g << "), stored maximum " << stored_max << "\n";
+    }
+  }
+}
 }  // namespace

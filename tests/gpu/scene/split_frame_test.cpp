@@ -58,6 +58,7 @@ HostView host_view(bool reversed_z) {
 const morgana::testkit::HostBox kBox{{-60.0, 0.0, 0.0}, {3.0, 3.0, 12.0}, {0.0, 7.0, 0.0}};
 
 struct SplitFrame {
+  float box_green = 0.0f;      // the box's radiance as written: kBox's times the frame's pre-exposure
   std::vector<float> hdr;      // RGBA
   std::vector<float> depth;
   std::vector<uint8_t> display;  // RGBA8
@@ -100,6 +101,7 @@ class SplitFrameTest : public morgana::test::GpuTest {
     });
     EXPECT_FALSE(renderer.report().skipped) << renderer.report().error;
     SplitFrame f;
+    f.box_green = float(radiance_scaled.radiance.y);
     const auto hdr_bytes = testkit::Readback::read_image(ctx, hdr.ref, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     f.hdr = testkit::halves_to_floats(hdr_bytes);
     const auto depth_bytes = testkit::Readback::read_image(ctx, depth.ref, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL);
@@ -126,8 +128,10 @@ double box_hit_height(const morgana::Camera& camera, uint32_t x, uint32_t y) {
   return t_near < t_far ? camera.position.z + t_near * ray.z : NAN;
 }
 
+// The box's pure green, as RGBA16F holds it (within half a unit in the last place).
 bool is_box(const SplitFrame& f, size_t pixel) {
-  return f.hdr[4 * pixel] == 0.0f && f.hdr[4 * pixel + 1] == 7.0f && f.hdr[4 * pixel + 2] == 0.0f;
+  return f.hdr[4 * pixel] == 0.0f && std::abs(f.hdr[4 * pixel + 1] - f.box_green) <= 5e-4f * f.box_green &&
+         f.hdr[4 * pixel + 2] == 0.0f;
 }
 
 TEST_F(SplitFrameTest, HostGeometryOccludesAndIsOccludedBySeaAndSun) {

@@ -51,10 +51,13 @@ OfflineScene render_offline_scene(Context& ctx, Renderer& renderer, const std::o
   target.depth = depth.ref;
   target.camera = view;
   testkit::submit_and_wait(ctx, [&](VkCommandBuffer cmd) { renderer.record_scene(cmd, target, ctx.frames().frame()); });
-  OfflineScene frame{s.width, s.height, {}, {}, {}, renderer.report()};
+  OfflineScene frame{s.width, s.height, {}, 1.0, {}, {}, renderer.report()};
   if (!frame.report.skipped) {
     frame.rgba = testkit::halves_to_floats(
         testkit::Readback::read_image(ctx, hdr.ref, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL));
+    frame.pre_exposure = renderer.pre_exposure();
+    for (size_t i = 0; i < frame.rgba.size(); ++i)
+      if (i % 4 != 3) frame.rgba[i] = float(frame.rgba[i] / frame.pre_exposure);
     const std::vector<uint8_t> bytes =
         testkit::Readback::read_image(ctx, depth.ref, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
     std::vector<float> depths(bytes.size() / 4);

@@ -31,12 +31,14 @@ std::string numbered(const std::string& out, int frame) {
   return (p.parent_path() / (p.stem().string() + index + p.extension().string())).string();
 }
 
-// Linear radiance (RGB, an opaque A) and the AOVs: Z (view distance along the ray, m; infinite for sky) and sea
-// (1 where the ocean covered the pixel).
+// Absolute linear radiance (RGB, an opaque A; floats: the sun's disc exceeds a half) and the AOVs: Z (view
+// distance along the ray, m; infinite for sky) and sea (1 where the ocean covered the pixel).
 void write_exr_with_aovs(const std::string& path, const morgana::scene::OfflineScene& frame) {
   morgana::io::ImageF pixels{frame.width, frame.height, frame.rgba};
   for (size_t i = 3; i < pixels.rgba.size(); i += 4) pixels.rgba[i] = 1.0f;
-  morgana::io::write_exr(path, pixels, {{"Z", frame.view_distance_m}, {"sea", frame.sea}});
+  morgana::io::write_exr(path, pixels, {{"Z", frame.view_distance_m}, {"sea", frame.sea}},
+                         {{"morgana:radiance_unit", "W m^-2 sr^-1 per linear Rec. 709 channel (x 683 lm/W: cd/m^2)"},
+                          {"morgana:Z_unit", "m along the pixel's ray"}});
 }
 
 void run(const Options& o) {

@@ -41,6 +41,7 @@ struct SurfaceFrame {
   // Haze between the eye and the sea (aerial perspective, common/aerial_perspective.glsl): the sky's turbidity,
   // [1, 10]; 0: none. The far sea fades into the horizon's sky.
   double haze_turbidity = 0.0;
+  double pre_exposure = 1.0;  // every radiance written is multiplied by it (Renderer::pre_exposure), (0, 1]
   double foam_jacobian = 0.3;      // waves break where the Jacobian of the choppy map falls below this, [-1, 1]
   double choppiness = 1.0;         // the waves' lambda (OceanWavesSettings), for the Jacobian's spread, [0, 4]
   double grid_cell_px = 8.0;       // quality: grid cell size in pixels, [2, 64] (8 px: ~18k triangles at 720p)

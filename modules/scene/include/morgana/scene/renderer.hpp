@@ -36,7 +36,7 @@ struct FrameTarget {
   VkImageLayout layout_after = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
   VkPipelineStageFlags2 next_stage = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;  // the host's next use of the image
   VkAccessFlags2 next_access = VK_ACCESS_2_MEMORY_READ_BIT;
-  bool hdr_output = false;  // write linear radiance (no tone mapping): for EXR output
+  bool hdr_output = false;  // write linear radiance x pre_exposure() (no tone mapping): for EXR output
   // The host's view (position, orientation, projection, jitter, depth convention; Camera::from_matrices takes its
   // matrices); none: the scene's camera at the target's size. Its aspect must be the target's.
   std::optional<morgana::Camera> camera;
@@ -128,9 +128,11 @@ class MORGANA_API Renderer {
   void record_scene(VkCommandBuffer cmd, const SceneTarget& target, const FrameInfo& frame, bool time = false);
   void record_display(VkCommandBuffer cmd, const DisplaySource& source, const FrameTarget& target,
                       const FrameInfo& frame, bool time = false);
-  // The factor morgana's radiance is multiplied by before it is written to the HDR image; host radiance written
-  // between record_scene and record_display must be multiplied by it too. 1: the HDR image holds radiance in the
-  // sky model's units (docs/integration.md).
+  // The factor morgana's radiance is multiplied by before it is written to the HDR image (RGBA16F): 1, or less
+  // when the scene's sun disc would come within a factor 2 of 65504, so that nothing clips. Host radiance written
+  // between record_scene and record_display must be multiplied by it too; divide the HDR image by it for radiance
+  // in the sky model's units (W m^-2 sr^-1 per linear Rec. 709 channel; x 683 lm/W: cd/m^2). For the scene as set
+  // (its time included), the same for every view of the frame (docs/integration.md).
   double pre_exposure() const;
   // The exposure in use (EV100, the exposure scale, the metered luminance): as the GPU last wrote it, so after
   // the frames you have waited for; read without waiting. Before any completed frame: zeros.

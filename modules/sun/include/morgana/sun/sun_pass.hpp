@@ -41,6 +41,7 @@ struct SunFrame {
   double sun_azimuth = 0.0;      // rad, clockwise from north
   double turbidity = 3.0;        // [1, 10], the sky's
   SkyShading sky_shading = SkyShading::automatic;
+  double pre_exposure = 1.0;     // every radiance written is multiplied by it (Renderer::pre_exposure), (0, 1]
 };
 
 class MORGANA_API SunPass {

@@ -23,7 +23,8 @@ OfflineFrame render_offline(Context& ctx, Renderer& renderer, bool hdr,
 // scene's camera (or `camera`) with reversed-Z depth, so that distances keep their precision to the horizon.
 struct OfflineScene {
   uint32_t width = 0, height = 0;
-  std::vector<float> rgba;             // linear HDR radiance; alpha 0 on sea, 1 elsewhere
+  std::vector<float> rgba;             // linear HDR radiance (divided by the pre-exposure); alpha 0 on sea, else 1
+  double pre_exposure = 1.0;           // what the HDR image held it multiplied by (Renderer::pre_exposure)
   std::vector<float> view_distance_m;  // along each pixel's ray to the sea; infinity for sky
   std::vector<float> sea;              // 1 where the ocean's surface covered the pixel (wrote depth), else 0
   FrameReport report;
