@@ -6,8 +6,10 @@ file(GLOB seeds ${SOURCE_DIR}/tests/data/corpus/scenes/*)
 file(COPY ${seeds} DESTINATION ${WORK_DIR}/corpus)
 execute_process(
   COMMAND ${CLANGXX} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-          -I${SOURCE_DIR}/engine/include -I${SOURCE_DIR}/modules/scene/include
+          -I${SOURCE_DIR}/engine/include -I${SOURCE_DIR}/modules/scene/include -I${SOURCE_DIR}/modules/ocean/include
           ${SOURCE_DIR}/tests/fuzz/fuzz_scene.cpp ${SOURCE_DIR}/modules/scene/src/scene_json.cpp
+          ${SOURCE_DIR}/modules/scene/src/sea_state.cpp ${SOURCE_DIR}/modules/ocean/src/spectrum.cpp
+          ${SOURCE_DIR}/modules/ocean/src/short_waves.cpp
           ${SOURCE_DIR}/modules/scene/src/scene_schema.cpp ${SOURCE_DIR}/modules/scene/src/builtin_scenes.cpp
           ${SOURCE_DIR}/engine/src/json_lines.cpp
           ${SOURCE_DIR}/engine/src/error.cpp -o ${WORK_DIR}/fuzz_scene

@@ -12,7 +12,7 @@
 #include "morgana/engine/json_lines.hpp"
 #include "morgana/scene/scene.hpp"
 #include "morgana/scene/scene_schema.hpp"
-#include "morgana/scene/scene_waves.hpp"
+#include "morgana/scene/sea_state.hpp"
 
 namespace morgana::scene {
 
