@@ -43,18 +43,29 @@ constexpr double kSunMeterFraction = 1.0 / 64.0;
 
 // The display reads pre-exposed radiance: its cd/m^2 per unit is luminance_scale / pre-exposure (the metering
 // threshold is in cd/m^2, so it stays).
-tonemap::Settings frame_tonemap_settings(const Scene& scene, double sun_true_elevation) {
+tonemap::Settings frame_tonemap_settings(const Scene& scene, double sun_true_elevation, double pre_exposure) {
   tonemap::Settings s = tonemap_settings(scene.tonemap);
   if (scene.tonemap.meter_excludes_sun && s.auto_exposure) {
     const glm::dvec3 disc = ocean::sun_light(scene.sky.turbidity, sun_true_elevation).radiance;
     s.meter_max_luminance = kSunMeterFraction * s.luminance_scale * glsl::luminance_rec709(disc);
   }
-  s.luminance_scale /= frame_pre_exposure(scene);
+  s.luminance_scale /= pre_exposure;
   return s;
 }
 
 // Half of RGBA16F's largest value: the disc's brightest band and the sky it is added to stay below it.
 constexpr double kHdrHeadroom = 32752.0;
+
+double frame_pre_exposure(const Scene& scene) {
+  // A bound on the brightest image of the disc without its table: the disc's centre seen kBrightestLift higher than
+  // its true elevation (less air on the way; refraction lifts the images of a setting sun by 0.5 degrees in the
+  // standard atmosphere and up to ~1 degree in the built-in ducts and mirages).
+  constexpr double kBrightestLift = 0.035;  // rad, 2 degrees
+  const double elevation = std::min(sun_position(scene).elevation + kBrightestLift, glm::radians(90.0));
+  const glm::dvec3 disc = ocean::sun_light(scene.sky.turbidity, elevation).radiance;
+  const double brightest = std::max({disc.r, disc.g, disc.b});
+  return brightest > kHdrHeadroom ? kHdrHeadroom / brightest : 1.0;
+}
 
 sun::SkyShading sky_shading(const std::string& name) {
   if (name == "dome") return sun::SkyShading::dome;
@@ -106,6 +117,7 @@ PreparedScene prepare(const Scene& s, const PreparedScene* previous) {
   prepared.lowest_eye_height_m = same_sea ? previous->lowest_eye_height_m : lowest_eye_height_m(s.ocean);
   prepared.wave_spectrum = spectrum;
   require_eye_above_waves(prepared, s.camera.height_m, "camera.height_m");
+  prepared.pre_exposure = frame_pre_exposure(s);
   return prepared;
 }
 
@@ -139,17 +151,6 @@ SunPosition sun_position(const Scene& s) {
   return {glm::radians(std::clamp(degrees, -18.0, 90.0)), glm::radians(s.sun.azimuth_deg)};
 }
 
-double frame_pre_exposure(const Scene& scene) {
-  // A bound on the brightest image of the disc without its table: the disc's centre seen kBrightestLift higher than
-  // its true elevation (less air on the way; refraction lifts the images of a setting sun by 0.5 degrees in the
-  // standard atmosphere and up to ~1 degree in the built-in ducts and mirages).
-  constexpr double kBrightestLift = 0.035;  // rad, 2 degrees
-  const double elevation = std::min(sun_position(scene).elevation + kBrightestLift, glm::radians(90.0));
-  const glm::dvec3 disc = ocean::sun_light(scene.sky.turbidity, elevation).radiance;
-  const double brightest = std::max({disc.r, disc.g, disc.b});
-  return brightest > kHdrHeadroom ? kHdrHeadroom / brightest : 1.0;
-}
-
 morgana::Camera view_camera(const Scene& scene, const PreparedScene& prepared, VkExtent2D extent,
                             const std::optional<morgana::Camera>& host) {
   if (!host) {
@@ -176,6 +177,7 @@ morgana::Camera view_camera(const Scene& scene, const PreparedScene& prepared, V
 }
 
 SceneImages build_scene(graph::Graph& g, Executor& executor, FrameModules& m, const Scene& scene,
+                        const PreparedScene& prepared,
                         const std::shared_ptr<const atmosphere::RefractionTable>& table,
                         const morgana::Camera& camera, SceneImages images, FrameReport& report) {
   const SunPosition sun_true = sun_position(scene);
@@ -192,7 +194,7 @@ SceneImages build_scene(graph::Graph& g, Executor& executor, FrameModules& m, co
   const graph::ImageHandle sky_texture = m.sky_texture.add(g, cooked);
   m.sky_texture.bind(executor);
   report.rebuilt_sky_texture = m.sky_texture.rewritten();
-  const double pre_exposure = frame_pre_exposure(scene);
+  const double pre_exposure = prepared.pre_exposure;
   const sun::SunFrame sun_frame{camera.gpu(), sun_true.elevation, sun_true.azimuth, scene.sky.turbidity,
                                 sky_shading(scene.sky.shading), pre_exposure};
   images.hdr = m.sun.add(g, table_image, sky_texture, m.sky.sampler(), images.hdr, sun_frame);
@@ -233,7 +235,8 @@ SceneImages build_scene(graph::Graph& g, Executor& executor, FrameModules& m, co
   return images;
 }
 
-void build_display(graph::Graph& g, Executor& executor, FrameModules& m, const Scene& scene, graph::ImageHandle hdr,
+void build_display(graph::Graph& g, Executor& executor, FrameModules& m, const Scene& scene,
+                   const PreparedScene& prepared, graph::ImageHandle hdr,
                    graph::ImageHandle output, const FrameTarget& target) {
   const uint32_t width = target.image.extent.width, height = target.image.extent.height;
   if (target.hdr_output) {
@@ -253,8 +256,8 @@ void build_display(graph::Graph& g, Executor& executor, FrameModules& m, const S
   } else {
     const SunPosition sun_true = sun_position(scene);
     const double frame_seconds = m.last_time_s ? std::max(0.0, scene.time_s - *m.last_time_s) : 0.0;
-    m.tonemapper.add_passes(g, executor, hdr, output, frame_tonemap_settings(scene, sun_true.elevation),
-                            frame_seconds);
+    m.tonemapper.add_passes(g, executor, hdr, output,
+                            frame_tonemap_settings(scene, sun_true.elevation, prepared.pre_exposure), frame_seconds);
   }
   m.last_time_s = scene.time_s;
 }

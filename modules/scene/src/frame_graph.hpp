@@ -48,6 +48,9 @@ struct PreparedScene {
   atmosphere::TableSettings table_settings;  // all but the observer height
   ocean::SpectrumParams wave_spectrum;       // the sea's (0 m/s with no ocean)
   double lowest_eye_height_m = 0.0;          // Hs/2: eyes lower are among the crests (refused)
+  // The factor the frame's radiance is written to the HDR target with (Renderer::pre_exposure): 1, or less when the
+  // sun's disc would come within a factor 2 of RGBA16F's largest value (65504), so that it never clips.
+  double pre_exposure = 1.0;
 };
 // validate() plus everything a scene names: the date, the profile (file or built-in, read unless `previous`
 // already holds it), the enums.
@@ -61,9 +64,6 @@ struct SunPosition {
   double elevation, azimuth;
 };
 SunPosition sun_position(const Scene& scene);
-// The factor the frame's radiance is written to the HDR target with (Renderer::pre_exposure): 1, or less when the
-// sun's disc would come within a factor 2 of RGBA16F's largest value (65504), so that it never clips.
-double frame_pre_exposure(const Scene& scene);
 
 // The camera of one view: the host's (validated; its pixel height set to the target's) or the scene's at the
 // target's size.
@@ -79,10 +79,12 @@ struct SceneImages {
 SceneImages transient_scene_images(graph::Graph& g, VkExtent2D extent);
 // Sky, sun and sea for `camera` into the images; returns their handles after the scene's passes.
 SceneImages build_scene(graph::Graph& g, Executor& executor, FrameModules& modules, const Scene& scene,
+                        const PreparedScene& prepared,
                         const std::shared_ptr<const atmosphere::RefractionTable>& table,
                         const morgana::Camera& camera, SceneImages images, FrameReport& report);
 // Exposure and tone mapping of `hdr` into the host's target (or the linear copy of an HDR target).
 void build_display(graph::Graph& g, Executor& executor, FrameModules& modules, const Scene& scene,
+                   const PreparedScene& prepared,
                    graph::ImageHandle hdr, graph::ImageHandle output, const FrameTarget& target);
 
 }  // namespace morgana::scene

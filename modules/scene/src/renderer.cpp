@@ -224,9 +224,9 @@ void Renderer::record(VkCommandBuffer cmd, const FrameTarget& target, const Fram
     m.last_camera = camera;
     const graph::ImageHandle output = import_target(g, target);
     m.report = {};
-    const SceneImages images = build_scene(g, m.executor, m.modules, m.scene, table, camera,
+    const SceneImages images = build_scene(g, m.executor, m.modules, m.scene, *m.prepared, table, camera,
                                            transient_scene_images(g, target.image.extent), m.report);
-    build_display(g, m.executor, m.modules, m.scene, images.hdr, output, target);
+    build_display(g, m.executor, m.modules, m.scene, *m.prepared, images.hdr, output, target);
     plan = g.compile();
     m.note_plan(g, plan);
     m.executor.bind(output, target.image);
@@ -250,7 +250,8 @@ void Renderer::record_scene(VkCommandBuffer cmd, const SceneTarget& target, cons
     m.last_camera = camera;
     m.report = {};
     images = import_scene_target(g, target);
-    build_scene(g, m.executor, m.modules, m.scene, table, camera, images, m.report);  // the imports carry the results
+    // The imports carry the results.
+    build_scene(g, m.executor, m.modules, m.scene, *m.prepared, table, camera, images, m.report);
     plan = g.compile();
     m.note_plan(g, plan);
     m.executor.bind(images.hdr, target.hdr);
@@ -278,7 +279,7 @@ void Renderer::record_display(VkCommandBuffer cmd, const DisplaySource& source, 
                        std::to_string(target.image.extent.width) + "x" + std::to_string(target.image.extent.height) + ")");
     hdr = import_display_source(g, source);
     const graph::ImageHandle output = import_target(g, target);
-    build_display(g, m.executor, m.modules, m.scene, hdr, output, target);
+    build_display(g, m.executor, m.modules, m.scene, *m.prepared, hdr, output, target);
     plan = g.compile();
     m.executor.bind(hdr, source.hdr);
     m.executor.bind(output, target.image);
@@ -292,7 +293,7 @@ void Renderer::record_display(VkCommandBuffer cmd, const DisplaySource& source, 
   m.execute(cmd, g, plan, time ? m.display_timers[slot].get() : nullptr);
 }
 
-double Renderer::pre_exposure() const { return frame_pre_exposure(impl_->scene); }
+double Renderer::pre_exposure() const { return impl_->prepared ? impl_->prepared->pre_exposure : 1.0; }
 
 tonemap::Stats Renderer::exposure() const { return impl_->modules.tonemapper.stats(); }
 
