@@ -121,7 +121,7 @@ vec3 ocean_shade(vec2 sea_offset, vec3 view_in, vec2 geometry, vec2 sea_dx, vec2
   vec3 irradiance = surface.sky_irradiance + surface.sun_radiance * sun_solid_angle * max(surface.sun_direction.z, 0.0);
   vec3 whitecap = surface.foam_albedo * irradiance / OCEAN_PI;
   vec3 seen = ocean_haze(mix(sky + water + sun, whitecap, clamp(foam, 0.0, 1.0)), geometry.y, -normalize(v.xy));
-  // Pre-exposed (surface.underlay.z) so nothing clips; the target is RGBA16F: a reflection brighter still is held at
+  // Pre-exposed (surface.draw.z) so nothing clips; the target is RGBA16F: a reflection brighter still is held at
   // its largest finite value rather than infinity.
-  return min(seen * surface.underlay.z, vec3(65504.0));
+  return min(seen * surface.draw.z, vec3(65504.0));
 }

@@ -45,7 +45,7 @@ struct OceanSurfaceUniforms {
   vec4 eye_patch_y;          // the same for y
   vec4 haze_rayleigh;        // xyz: sea-level Rayleigh scattering per channel (1/m; 0: no haze), w: scale height (m)
   vec4 haze_aerosol;         // xyz: sea-level aerosol extinction per channel (1/m), w: scale height (m)
-  vec4 underlay;             // x: 1 in the underlay draw (the undisplaced sea behind the sea), y: its NDC depth,
+  vec4 draw;                 // x: 1 in the underlay draw (the undisplaced sea behind the sea), y: its NDC depth,
                              // z: pre-exposure (the factor every radiance written is multiplied by)
 };
 
