@@ -26,8 +26,8 @@ std::vector<glm::dvec3> normals() {
           world(kSunAzimuth + kPi, 45 * kDegree)};
 }
 
-// E(n) = integral of L max(n . w, 0) over the sphere: midpoint rule, 0.5 deg x 1 deg (4x finer changes no bound). Below the horizon 0, or
-// with the sea the flat sea's mean radiance of Sh9Below (Schlick's Fresnel written out here).
+// E(n) = integral of L max(n . w, 0) over the sphere: midpoint rule, 0.5 deg x 1 deg (4x finer changes no bound).
+// Below the horizon 0, or with the sea the flat sea's mean radiance of Sh9Below (Schlick's Fresnel written out here).
 std::vector<glm::dvec3> brute_force_irradiance(const CookedSky& sky, const std::vector<glm::dvec3>& ns,
                                                const Sh9Below& below, glm::dvec3* sea_radiance = nullptr) {
   constexpr int zenith = 180, azimuth = 360;
@@ -144,6 +144,112 @@ TEST(SkySh9, CoarseQuadratureWithinTwoTenthsOfAPercentOfAFineOne) {
   RecordProperty("worst_coarse_error", std::to_string(worst));
   std::printf("SH9 coarse (%d x %d) vs fine (64 x 256): worst %.4f%%\n", kSh9ZenithNodes, kSh9AzimuthNodes,
               100 * worst);
+}
+
+// The SH9 itself against a brute-force projection (the midpoint rule, 0.5 deg x 1 deg over the whole sphere, the
+// sea's uniform radiance of the brute force below): the irradiance the two give, at 200 normals over the sphere,
+// within 1% (measured: 0.2%), and every coefficient within 1% of the largest.
+TEST(SkySh9, ProjectionWithinOnePercentOfABruteForceQuadrature) {
+  constexpr int zenith = 360, azimuth = 360;  // over the sphere: theta in [0, pi]
+  const double d_theta = kPi / zenith, d_phi = 2 * kPi / azimuth;
+  std::vector<glm::dvec3> ns;
+  for (int i = 0; i < 200; ++i) {  // a Fibonacci spiral
+    const double z = 1.0 - (i + 0.5) / 100.0, r = std::sqrt(1.0 - z * z), phi = i * 2.399963229728653;
+    ns.push_back({r * std::cos(phi), r * std::sin(phi), z});
+  }
+  double worst = 0, worst_coefficient = 0;
+  for (const double turbidity : {1.0, 3.0, 10.0})
+    for (const double elevation_deg : {-4.0, 0.0, 5.0, 30.0, 90.0}) {
+      const CookedSky sky = cook(turbidity, 0.1, elevation_deg * kDegree);
+      glm::dvec3 sea(0.0);
+      brute_force_irradiance(sky, {}, kSea, &sea);
+      Sh9 brute;
+      for (int i = 0; i < zenith; ++i) {
+        const double theta = (i + 0.5) * d_theta, solid_angle = std::sin(theta) * d_theta * d_phi;
+        for (int j = 0; j < azimuth; ++j) {
+          const double phi = (j + 0.5) * d_phi - kPi;
+          const glm::dvec3 l = (theta < 0.5 * kPi ? sky_rgb(sky, theta, phi) : sea) * solid_angle;
+          const std::array<double, 9> y = sh9_basis(world(kSunAzimuth + phi, 0.5 * kPi - theta));
+          for (int k = 0; k < 9; ++k) brute.coefficients[k] += y[k] * l;
+        }
+      }
+      const Sh9 sh = sky_sh9(sky, kSunAzimuth, kSea).radiance;
+      for (const glm::dvec3& n : ns) {
+        const double error = relative_error(sh9_irradiance(sh, n), sh9_irradiance(brute, n));
+        worst = std::max(worst, error);
+        EXPECT_LT(error, 0.01) << "T " << turbidity << " sun " << elevation_deg << " deg";
+      }
+      const double largest = glm::length(brute.coefficients[0]);
+      for (int k = 0; k < 9; ++k) {
+        const double error = glm::length(sh.coefficients[k] - brute.coefficients[k]) / largest;
+        worst_coefficient = std::max(worst_coefficient, error);
+        EXPECT_LT(error, 0.01) << "coefficient " << k << ", T " << turbidity << " sun " << elevation_deg << " deg";
+      }
+    }
+  RecordProperty("worst_projection_error", std::to_string(worst));
+  std::printf("SH9 (%d x %d) vs a brute-force projection: irradiance worst %.3f%%, coefficients %.3f%% of L_00\n",
+              kSh9ZenithNodes, kSh9AzimuthNodes, 100 * worst, 100 * worst_coefficient);
+}
+
+// Why the truncation bound is not 1%: the best any 9 coefficients can do for the relative irradiance error over
+// the upward normals (a minimax fit of E(n) = sum A_l L_lm Y_lm(n) to the brute force, Lawson's iteratively
+// reweighted least squares) is still 5.4% in red, 2.8% in blue at turbidity 10, sun 30 deg (the projection: 11%, 4.4%).
+TEST(SkySh9, NoNineCoefficientsHoldEveryUpwardNormalWithinOnePercent) {
+  std::vector<glm::dvec3> ns;
+  for (int i = 0; i < 400; ++i) {  // a Fibonacci spiral over the upper hemisphere
+    const double z = 1.0 - (i + 0.5) / 400.0, r = std::sqrt(1.0 - z * z), phi = i * 2.399963229728653;
+    ns.push_back({r * std::cos(phi), r * std::sin(phi), z});
+  }
+  const CookedSky sky = cook(10.0, 0.1, 30.0 * kDegree);
+  const std::vector<glm::dvec3> reference = brute_force_irradiance(sky, ns, kSea);
+  const Sh9 projection = sky_sh9(sky, kSunAzimuth, kSea).radiance;
+  constexpr double kBand[9] = {kPi, 2 * kPi / 3, 2 * kPi / 3, 2 * kPi / 3, kPi / 4, kPi / 4, kPi / 4, kPi / 4, kPi / 4};
+  for (int c = 0; c < 3; ++c) {
+    std::vector<double> weight(ns.size(), 1.0);
+    std::array<double, 9> fit{};
+    double fit_worst = 0, projection_worst = 0;
+    for (int iteration = 0; iteration < 60; ++iteration) {
+      double normal_equations[9][10] = {};  // weighted least squares on the relative error, solved by elimination
+      for (std::size_t k = 0; k < ns.size(); ++k) {
+        const std::array<double, 9> y = sh9_basis(ns[k]);
+        const double w = weight[k] / (reference[k][c] * reference[k][c]);
+        for (int i = 0; i < 9; ++i) {
+          for (int j = 0; j < 9; ++j) normal_equations[i][j] += w * kBand[i] * y[i] * kBand[j] * y[j];
+          normal_equations[i][9] += w * kBand[i] * y[i] * reference[k][c];
+        }
+      }
+      for (int i = 0; i < 9; ++i)
+        for (int r = i + 1; r < 9; ++r) {
+          const double f = normal_equations[r][i] / normal_equations[i][i];
+          for (int j = i; j < 10; ++j) normal_equations[r][j] -= f * normal_equations[i][j];
+        }
+      for (int i = 8; i >= 0; --i) {
+        fit[i] = normal_equations[i][9];
+        for (int j = i + 1; j < 9; ++j) fit[i] -= normal_equations[i][j] * fit[j];
+        fit[i] /= normal_equations[i][i];
+      }
+      fit_worst = 0;
+      double weight_sum = 0;
+      for (std::size_t k = 0; k < ns.size(); ++k) {
+        const std::array<double, 9> y = sh9_basis(ns[k]);
+        double e = 0;
+        for (int i = 0; i < 9; ++i) e += kBand[i] * y[i] * fit[i];
+        const double error = std::abs(e - reference[k][c]) / reference[k][c];
+        fit_worst = std::max(fit_worst, error);
+        weight[k] *= error + 1e-12;
+        weight_sum += weight[k];
+      }
+      for (double& w : weight) w *= ns.size() / weight_sum;
+    }
+    for (std::size_t k = 0; k < ns.size(); ++k)
+      projection_worst = std::max(projection_worst, std::abs(sh9_irradiance(projection, ns[k])[c] - reference[k][c]) /
+                                                        reference[k][c]);
+    std::printf("channel %d: the projection's worst upward normal %.2f%%, the minimax fit's %.2f%%\n", c,
+                100 * projection_worst, 100 * fit_worst);
+    EXPECT_LT(fit_worst, projection_worst);  // the fit works
+    EXPECT_GT(fit_worst, 0.02);  // and still no channel within 1%: the basis cannot hold the sky's structure
+    EXPECT_LT(projection_worst, 3.0 * fit_worst);
+  }
 }
 
 TEST(SkySh9, ConstantSphereIsExact) {
