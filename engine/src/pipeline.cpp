@@ -144,24 +144,16 @@ void destroy(Context& ctx, Pipeline& p) {
 }
 
 Descriptor Descriptor::storage_buffer(VkBuffer b, VkDeviceSize offset, VkDeviceSize range) {
-  Descriptor d{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
-  d.buffer = {b, offset, range};
-  return d;
+  return {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, {b, offset, range}};
 }
 Descriptor Descriptor::uniform_buffer(VkBuffer b, VkDeviceSize offset, VkDeviceSize range) {
-  Descriptor d{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER};
-  d.buffer = {b, offset, range};
-  return d;
+  return {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, {b, offset, range}};
 }
 Descriptor Descriptor::storage_image(VkImageView view) {
-  Descriptor d{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE};
-  d.image = {VK_NULL_HANDLE, view, VK_IMAGE_LAYOUT_GENERAL};
-  return d;
+  return {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, {}, {VK_NULL_HANDLE, view, VK_IMAGE_LAYOUT_GENERAL}};
 }
 Descriptor Descriptor::sampled_image(VkImageView view, VkSampler sampler, VkImageLayout layout) {
-  Descriptor d{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER};
-  d.image = {sampler, view, layout};
-  return d;
+  return {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, {}, {sampler, view, layout}};
 }
 
 void bind(VkCommandBuffer cmd, const Pipeline& p, std::initializer_list<Descriptor> descriptors,

@@ -17,19 +17,22 @@
 #define IN(T) const T&
 #define OUT(T) T&
 #define INOUT(T) T&
+// GLSL's scalar and vector names at one precision.
+#define MORGANA_GLSL_TYPES(real_type)                                                                                \
+  using namespace glm;                                                                                               \
+  using real = real_type;                                                                                            \
+  using uint = std::uint32_t; /* the shaders' 32-bit unsigned integer */                                             \
+  using vec2 = glm::vec<2, real>;                                                                                    \
+  using vec3 = glm::vec<3, real>;                                                                                    \
+  using vec4 = glm::vec<4, real>;                                                                                    \
+  using mat3 = glm::mat<3, 3, real>;
 
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wunused-function"
 #pragma GCC diagnostic ignored "-Wunused-variable"
 
 namespace morgana::glsl {
-using namespace glm;
-using real = double;
-using uint = std::uint32_t;  // the shaders' 32-bit unsigned integer
-using vec2 = glm::dvec2;
-using vec3 = glm::dvec3;
-using vec4 = glm::dvec4;
-using mat3 = glm::dmat3;
+MORGANA_GLSL_TYPES(double)
 namespace {
 #include "common/camera.glsl"
 #include "common/hosek_wilkie.glsl"
@@ -54,12 +57,7 @@ inline CameraGpu camera_gpu(const morgana::CameraGpu& c) {
 }  // namespace morgana::glsl
 
 namespace morgana::glsl_f32 {
-using namespace glm;
-using real = float;
-using uint = std::uint32_t;
-using vec2 = glm::vec2;
-using vec3 = glm::vec3;
-using vec4 = glm::vec4;
+MORGANA_GLSL_TYPES(float)
 namespace {
 #include "common/ocean_fft_radix.glsl"
 #include "common/ocean_phase.glsl"
@@ -67,4 +65,5 @@ namespace {
 }  // namespace
 }  // namespace morgana::glsl_f32
 
+#undef MORGANA_GLSL_TYPES
 #pragma GCC diagnostic pop

@@ -63,27 +63,14 @@ layout(set = 0, binding = 2) uniform sampler2D sky_texture;
 layout(set = 0, binding = 3) uniform sampler2D refraction_table;
 
 RefractionAxis surface_axis() {
-  RefractionAxis axis;
-  axis.start = surface.axis_start;
-  axis.step = surface.axis_step;
-  axis.first_texel = surface.axis_first_texel;
-  axis.end = surface.axis_end;
-  axis.last_texel = surface.axis_last_texel;
-  return axis;
+  return RefractionAxis(surface.axis_start, surface.axis_step, surface.axis_first_texel, surface.axis_end,
+                        surface.axis_last_texel);
 }
 
 OceanSunImage surface_sun() {
-  OceanSunImage sun;
-  sun.axis = surface_axis();
-  sun.row = int(surface.sun_table_row);
-  sun.bennett = surface.bennett;
-  sun.observer_height = surface.observer_height;
-  sun.true_altitude = surface.sun_true_altitude;
-  sun.angular_radius = surface.sun_angular_radius;
-  sun.radiance = surface.sun_radiance;
-  sun.reference_air_mass = surface.sun_reference_air_mass;
-  sun.optical_depth = surface.sun_optical_depth;
-  return sun;
+  return OceanSunImage(surface_axis(), int(surface.sun_table_row), surface.bennett, surface.observer_height,
+                       surface.sun_true_altitude, surface.sun_angular_radius, surface.sun_radiance,
+                       surface.sun_reference_air_mass, surface.sun_optical_depth);
 }
 
 // Where the sea point `offset` metres from the point under the eye samples cascade c's field: the eye's place in

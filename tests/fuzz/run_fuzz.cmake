@@ -1,5 +1,6 @@
 # Builds the scene-parser fuzz target with clang (libFuzzer + ASan + UBSan) and runs it for a bounded time,
-# seeded with the malformed-scene corpus. Called by ctest with -DCLANGXX= -DSOURCE_DIR= -DWORK_DIR= -DSECONDS=
+# seeded with the malformed-scene corpus. Called by ctest with -DCLANGXX= -DSOURCE_DIR= -DGENERATED_DIR= (the built-in
+# scenes' generated include) -DWORK_DIR= -DSECONDS=
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR}/corpus)
 file(GLOB seeds ${SOURCE_DIR}/tests/data/corpus/scenes/*)
@@ -7,6 +8,7 @@ file(COPY ${seeds} DESTINATION ${WORK_DIR}/corpus)
 execute_process(
   COMMAND ${CLANGXX} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
           -I${SOURCE_DIR}/engine/include -I${SOURCE_DIR}/modules/scene/include -I${SOURCE_DIR}/modules/ocean/include
+          -I${GENERATED_DIR}
           ${SOURCE_DIR}/tests/fuzz/fuzz_scene.cpp ${SOURCE_DIR}/modules/scene/src/scene_json.cpp
           ${SOURCE_DIR}/modules/scene/src/sea_state.cpp ${SOURCE_DIR}/modules/ocean/src/spectrum.cpp
           ${SOURCE_DIR}/modules/ocean/src/short_waves.cpp

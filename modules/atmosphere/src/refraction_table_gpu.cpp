@@ -10,6 +10,9 @@
 namespace morgana::atmosphere {
 
 namespace {
+
+constexpr VkFormat kRefractionTableFormat = VK_FORMAT_R32G32B32A32_SFLOAT;  // the texels of RefractionTable::texels
+
 // Images made at once when the pool is empty: 3 frames in flight x 2 views, plus the two a new table needs, so a
 // moving camera allocates nothing after its first frame.
 constexpr size_t kPoolImages = 8;

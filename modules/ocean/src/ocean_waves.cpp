@@ -168,10 +168,7 @@ OceanWavesOutputs OceanWaves::add(graph::Graph& g, double time_s) {
   BufferHandle spectra;
   g.add_pass(
       "ocean spectrum", PassKind::Compute,
-      [&](PassBuilder& b) {
-        b.read(modes, Use::ComputeStorage);
-        spectra = b.write(planes, Use::ComputeStorage);
-      },
+      [&](PassBuilder& b) { b.read(modes, Use::ComputeStorage); spectra = b.write(planes, Use::ComputeStorage); },
       [this, push, modes, planes, n, cascade_count](const PassContext& pc) {
         const VkCommandBuffer cmd = recording(pc).cmd;
         morgana::bind(cmd, spectrum_pipeline_,

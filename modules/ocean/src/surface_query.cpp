@@ -131,10 +131,14 @@ TexelMethod SurfaceQuery::choose(std::size_t point_count) const {
   return direct_ns < fft_ns ? TexelMethod::direct_sum : TexelMethod::fft;
 }
 
-TexelSource SurfaceQuery::texels(double t, TexelMethod method, std::size_t point_count) const {
+TexelSource SurfaceQuery::texels(const char* api, std::span<const glm::dvec2> points, std::size_t out_size, double t,
+                                 TexelMethod method) const {
+  if (out_size != points.size())
+    throw InputError(std::string("SurfaceQuery::") + api + ": out must hold one sample per point");
+  require_finite_points(points);
   require_range("t (s)", t, 0, 4.29e9);
   if (mode_count() == 0) return [](std::uint32_t, std::uint32_t, std::uint32_t) { return FieldSample{}; };
-  if (method == TexelMethod::automatic) method = choose(point_count);
+  if (method == TexelMethod::automatic) method = choose(points.size());
   const std::uint32_t n = cascades_.front().size;
   std::vector<std::vector<FieldSample>> spectra = mode_spectra(modes_, t, choppiness_);
   if (method == TexelMethod::fft) return fft_texels(modes_, spectra, n);
@@ -143,9 +147,7 @@ TexelSource SurfaceQuery::texels(double t, TexelMethod method, std::size_t point
 
 void SurfaceQuery::query(std::span<const glm::dvec2> xy, double t, std::span<SurfaceSample> out,
                          TexelMethod method) const {
-  if (out.size() != xy.size()) throw InputError("SurfaceQuery::query: out must hold one sample per point");
-  require_finite_points(xy);
-  const TexelSource source = texels(t, method, xy.size());
+  const TexelSource source = texels("query", xy, out.size(), t, method);
   for (std::size_t i = 0; i < xy.size(); ++i) out[i] = surface_above(source, patch_m_, cascades_.front().size, xy[i]);
 }
 
@@ -157,9 +159,7 @@ SurfaceSample SurfaceQuery::query(glm::dvec2 xy, double t, TexelMethod method) c
 
 void SurfaceQuery::field(std::span<const glm::dvec2> p, double t, std::span<FieldSample> out,
                          TexelMethod method) const {
-  if (out.size() != p.size()) throw InputError("SurfaceQuery::field: out must hold one sample per point");
-  require_finite_points(p);
-  const TexelSource source = texels(t, method, p.size());
+  const TexelSource source = texels("field", p, out.size(), t, method);
   for (std::size_t i = 0; i < p.size(); ++i) out[i] = sample_field(source, patch_m_, cascades_.front().size, p[i]);
 }
 

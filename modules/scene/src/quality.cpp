@@ -16,14 +16,10 @@ QualitySettings quality_settings(Quality q) {
   throw Error("quality_settings: unknown preset");
 }
 
-const char* quality_name(Quality q) {
-  switch (q) {
-    case Quality::low: return "low";
-    case Quality::high: return "high";
-    case Quality::reference: return "reference";
-  }
-  return "?";
-}
+constexpr Quality kQualities[] = {Quality::low, Quality::high, Quality::reference};
+constexpr const char* kQualityNames[] = {"low", "high", "reference"};  // in kQualities' order
+
+const char* quality_name(Quality q) { return kQualityNames[static_cast<int>(q)]; }
 
 Quality device_quality(const Context& ctx) {
   return ctx.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU ? Quality::low : Quality::high;
@@ -32,7 +28,7 @@ Quality device_quality(const Context& ctx) {
 Quality scene_quality(const Scene& scene, Quality automatic) {
   const std::string name = scene.quality.value_or("auto");
   if (name == "auto") return automatic;
-  for (Quality q : {Quality::low, Quality::high, Quality::reference})
+  for (Quality q : kQualities)
     if (name == quality_name(q)) return q;
   throw InputError("quality: \"" + name + "\" is not one of auto, low, high, reference");
 }

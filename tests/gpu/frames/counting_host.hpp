@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "morgana/engine/context.hpp"
+#include "morgana/engine/non_copyable.hpp"
 
 namespace morgana::test {
 
@@ -29,12 +30,10 @@ struct HostImage {
   VkExtent2D extent{};
 };
 
-class CountingHost {
+class CountingHost : NonCopyable {
  public:
   explicit CountingHost(uint32_t frames_in_flight);
   ~CountingHost();  // waits for the device, destroys everything it made
-  CountingHost(const CountingHost&) = delete;
-  CountingHost& operator=(const CountingHost&) = delete;
 
   // What Context::adopt takes, with the counting vkGetInstanceProcAddr.
   HostInit init() const;

@@ -86,8 +86,12 @@ TEST(SkyDome, FineNearTheSunAndTheHorizonCoarseElsewhere) {
   for (std::size_t i = 1; i < grid.columns.size(); ++i) {
     const double azimuth = std::remainder(grid.columns[i] * step, 2.0 * M_PI);
     const int spacing = grid.columns[i] - grid.columns[i - 1];
-    if (std::abs(azimuth) < glm::radians(sun::kDomeFineAzimuthDeg)) EXPECT_EQ(spacing, 1) << glm::degrees(azimuth);
-    if (std::abs(azimuth) > glm::radians(sun::kDomeFineAzimuthDeg + 2.0)) EXPECT_EQ(spacing, 2) << glm::degrees(azimuth);
+    if (std::abs(azimuth) < glm::radians(sun::kDomeFineAzimuthDeg)) {
+      EXPECT_EQ(spacing, 1) << glm::degrees(azimuth);
+    }
+    if (std::abs(azimuth) > glm::radians(sun::kDomeFineAzimuthDeg + 2.0)) {
+      EXPECT_EQ(spacing, 2) << glm::degrees(azimuth);
+    }
   }
   EXPECT_NE(std::count_if(grid.columns.begin(), grid.columns.end(), [](int k) { return k % 510 == 0; }), 0);
   // Rows: the skirt, the sea horizon, every texel row up to 2 degrees, then every other one (a sun at the horizon
@@ -102,8 +106,9 @@ TEST(SkyDome, FineNearTheSunAndTheHorizonCoarseElsewhere) {
   high.pitch = glm::radians(30.0);
   const sun::DomeGrid high_dome = sun::visible_dome_grid(high.gpu(), 0.0, glm::radians(30.0), -0.001, kColumns, kRows);
   for (int j = 1; j < high_dome.row_count; ++j)
-    if (std::abs(high_dome.row_elevation(j) - glm::radians(30.0)) < glm::radians(11.0))
+    if (std::abs(high_dome.row_elevation(j) - glm::radians(30.0)) < glm::radians(11.0)) {
       EXPECT_EQ(high_dome.row(j) - high_dome.row(j - 1), 1) << high_dome.row(j);
+    }
   // 35.6 degrees of azimuth: 7 texel columns each side at 0.706 degrees, then every other one out to 17.8 deg.
   EXPECT_NEAR(double(grid.columns.size()), 2 * 7 + 2 * 9 + 3, 3);
   EXPECT_NEAR(double(dome.cells()), 34 * 35, 150);

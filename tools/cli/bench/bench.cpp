@@ -1,6 +1,9 @@
 #include "bench/bench.hpp"
 
+#include <iostream>
+
 #include "commands.hpp"
+#include "morgana/engine/context.hpp"
 
 void morgana::cli::add_bench_commands(CLI::App& root) {
   CLI::App* bench = root.add_subcommand("bench", "Benchmarks (JSON on stdout)");
@@ -14,3 +17,9 @@ void morgana::cli::add_bench_commands(CLI::App& root) {
   add_bench_sun_command(*bench);
   add_bench_tonemap_command(*bench);
 }
+
+nlohmann::json morgana::cli::gpu_bench_json(const Context& ctx, std::uint32_t width, std::uint32_t height) {
+  return {{"device", ctx.device_name()}, {"driver", ctx.driver_string()}, {"width", width}, {"height", height}};
+}
+
+void morgana::cli::print_bench(const nlohmann::json& result) { std::cout << result.dump(2) << "\n"; }

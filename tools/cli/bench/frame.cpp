@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
-#include <iostream>
 #include <ctime>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -41,10 +40,10 @@ double percentile(std::vector<double> values, double p) {
   return values[std::min(values.size() - 1, size_t(p * values.size()))];
 }
 
+const morgana::cli::ImageSize kFrameSize{16, 8192, "frame", 3, 10000};
+
 void run(const Options& o) {
-  morgana::require_range("--width", o.width, 16, 8192);
-  morgana::require_range("--height", o.height, 16, 8192);
-  morgana::require_range("--frames", o.frames, 3, 10000);
+  morgana::cli::require_image_options(o.width, o.height, o.frames, kFrameSize);
   morgana::require_range("--bob-m", o.bob_m, 0.0, 100.0);
   morgana::scene::Scene scene = morgana::scene::load_scene(o.scene);
   scene.width = o.width;
@@ -95,21 +94,11 @@ void run(const Options& o) {
     }
   }
   morgana::destroy(*ctx, target);
-  std::vector<double> sorted = frame_ms;
-  std::sort(sorted.begin(), sorted.end());
-  nlohmann::json out;
-  out["device"] = ctx->device_name();
-  out["driver"] = ctx->driver_string();
-  out["scene"] = scene.name;
-  out["quality"] = renderer.drawn_scene().quality.value();
-  out["width"] = o.width;
-  out["height"] = o.height;
-  out["frames"] = o.frames;
-  out["median_ms"] = median(frame_ms);
-  out["p90_ms"] = sorted[std::min(sorted.size() - 1, size_t(0.9 * sorted.size()))];
-  out["reference_pass_ms"] = median(reference_ms);
-  out["frame_over_reference"] = median(frame_ms) / median(reference_ms);
-  out["bob_m"] = o.bob_m;
+  nlohmann::json out = morgana::cli::gpu_bench_json(*ctx, o.width, o.height);
+  out.update({{"scene", scene.name}, {"quality", renderer.drawn_scene().quality.value()}, {"frames", o.frames},
+      {"median_ms", median(frame_ms)}, {"p90_ms", percentile(frame_ms, 0.9)},
+      {"reference_pass_ms", median(reference_ms)}, {"frame_over_reference", median(frame_ms) / median(reference_ms)},
+      {"bob_m", o.bob_m}});
   // Renderer::record alone: the render thread's CPU time, and the wall time (which adds waits and the OS's
   // preemptions of this thread).
   out["record_cpu_median_ms"] = median(record_ms);
@@ -118,19 +107,18 @@ void run(const Options& o) {
   out["record_wall_p99_ms"] = percentile(record_wall_ms, 0.99);
   out["passes"] = nlohmann::json::array();
   for (const auto& name : order) out["passes"].push_back({{"name", name}, {"median_ms", median(pass_ms[name])}});
-  std::cout << out.dump(2) << "\n";
+  morgana::cli::print_bench(out);
+}
+
+void declare(CLI::App& cmd, Options& o) {
+  cmd.add_option("--scene", o.scene, "built-in scene name or scene JSON file")->capture_default_str();
+  morgana::cli::add_image_options(cmd, o.width, o.height, o.frames, kFrameSize);
+  cmd.add_option("--bob-m", o.bob_m, "camera bobbing amplitude (m), a 4 s period [0, 100]")->capture_default_str();
+  morgana::cli::add_quality_option(&cmd, o.quality, "auto");
 }
 
 }  // namespace
 
 void morgana::cli::add_bench_frame_command(CLI::App& bench) {
-  auto opts = std::make_shared<Options>();
-  CLI::App* cmd = bench.add_subcommand("frame", "Whole-frame time (submit to completion) and per-pass GPU times");
-  cmd->add_option("--scene", opts->scene, "built-in scene name or scene JSON file")->capture_default_str();
-  cmd->add_option("--width", opts->width, "[16, 8192]")->capture_default_str();
-  cmd->add_option("--height", opts->height, "[16, 8192]")->capture_default_str();
-  cmd->add_option("--frames", opts->frames, "timed frames [3, 10000]")->capture_default_str();
-  cmd->add_option("--bob-m", opts->bob_m, "camera bobbing amplitude (m), a 4 s period [0, 100]")->capture_default_str();
-  morgana::cli::add_quality_option(cmd, opts->quality, "auto");
-  cmd->callback([opts] { run(*opts); });
+  add_command<Options>(bench, "frame", "Whole-frame time (submit to completion) and per-pass GPU times", declare, run);
 }

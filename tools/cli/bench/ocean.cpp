@@ -2,9 +2,7 @@
 // (projected grid + shading), its uniform upload, and the waves' passes (spectrum, FFT, field image) that feed it.
 // A sunset over a moderate sea seen from 10 m, the glitter path in view (the expensive case).
 #include <algorithm>
-#include <iostream>
 #include <map>
-#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "bench/bench.hpp"
@@ -25,10 +23,10 @@ struct Options {
   double grid_cell_px = 8;
 };
 
+const morgana::cli::ImageSize kFrameSize{16, 8192, "target"};
+
 void run(const Options& o) {
-  morgana::require_range("--width", o.width, 16, 8192);
-  morgana::require_range("--height", o.height, 16, 8192);
-  morgana::require_range("--frames", o.frames, 1, 10000);
+  morgana::cli::require_image_options(o.width, o.height, o.frames, kFrameSize);
   auto ctx = morgana::Context::create({});
   morgana::ocean::SurfacePreview preview(*ctx);
   morgana::GpuTimer timer(*ctx);
@@ -56,15 +54,9 @@ void run(const Options& o) {
     if (frame < 2) continue;  // warm-up
     for (const morgana::PassTime& t : image.times) times[t.name].push_back(t.ms);
   }
-  nlohmann::json out;
-  out["device"] = ctx->device_name();
-  out["driver"] = ctx->driver_string();
-  out["width"] = o.width;
-  out["height"] = o.height;
-  out["fft_size"] = o.size;
-  out["cascades"] = o.cascades;
-  out["grid_cell_px"] = o.grid_cell_px;
-  out["triangles"] = triangles;
+  nlohmann::json out = morgana::cli::gpu_bench_json(*ctx, o.width, o.height);
+  out.update({{"fft_size", o.size}, {"cascades", o.cascades}, {"grid_cell_px", o.grid_cell_px}, {"triangles", triangles}
+      });
   double waves = 0;
   for (const char* pass : {"ocean spectrum", "ocean field image"}) waves += median(times[pass]);
   for (const auto& [name, values] : times)
@@ -75,21 +67,21 @@ void run(const Options& o) {
   nlohmann::json passes;
   for (const auto& [name, values] : times) passes[name] = median(values);
   out["passes_median_ms"] = passes;
-  std::cout << out.dump(2) << "\n";
+  morgana::cli::print_bench(out);
+}
+
+void declare(CLI::App& cmd, Options& o) {
+  morgana::cli::add_image_options(cmd, o.width, o.height, o.frames, kFrameSize);
+  cmd.add_option("--fft-size", o.size, "FFT size per cascade, 64..512")->capture_default_str();
+  cmd.add_option("--cascades", o.cascades, "Cascade count, 1..4")->capture_default_str();
+  cmd.add_option("--grid-cell", o.grid_cell_px, "Projected-grid cell size in pixels (quality), 2..64")
+      ->capture_default_str();
 }
 
 }  // namespace
 
 void morgana::cli::add_bench_ocean_command(CLI::App& bench) {
-  auto o = std::make_shared<Options>();
-  CLI::App* cmd = bench.add_subcommand(
-      "ocean", "Median GPU time of the sea surface pass and of the waves passes (sunset, 9 m/s, camera 10 m)");
-  cmd->add_option("--width", o->width, "Target width, 16..8192")->capture_default_str();
-  cmd->add_option("--height", o->height, "Target height, 16..8192")->capture_default_str();
-  cmd->add_option("--frames", o->frames, "Timed frames")->capture_default_str();
-  cmd->add_option("--fft-size", o->size, "FFT size per cascade, 64..512")->capture_default_str();
-  cmd->add_option("--cascades", o->cascades, "Cascade count, 1..4")->capture_default_str();
-  cmd->add_option("--grid-cell", o->grid_cell_px, "Projected-grid cell size in pixels (quality), 2..64")
-      ->capture_default_str();
-  cmd->callback([o] { run(*o); });
+  add_command<Options>(bench, "ocean",
+                       "Median GPU time of the sea surface pass and of the waves passes (sunset, 9 m/s, camera 10 m)",
+                       declare, run);
 }

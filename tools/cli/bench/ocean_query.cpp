@@ -2,8 +2,6 @@
 // a batch of N points at one time, by each texel method and by the one `automatic` picks (median over repeats,
 // each at its own time, so every repeat computes its spectra and texels afresh).
 #include <chrono>
-#include <iostream>
-#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -47,27 +45,26 @@ void run(const Options& o) {
   std::uniform_real_distribution<double> coordinate(-1000, 1000);
   std::vector<glm::dvec2> xy(o.points);
   for (glm::dvec2& p : xy) p = {coordinate(random), coordinate(random)};
-  nlohmann::json out;
-  out["scene"] = o.scene;
-  out["points"] = o.points;
-  out["fft_size"] = settings.size;
-  out["cascades"] = settings.cascade_count;
-  out["modes"] = query.mode_count();
-  out["direct_sum_us_per_query"] = microseconds_per_point(query, xy, ocean::TexelMethod::direct_sum, o.repeats);
-  out["fft_us_per_query"] = microseconds_per_point(query, xy, ocean::TexelMethod::fft, o.repeats);
-  out["automatic_method"] = query.choose(o.points) == ocean::TexelMethod::fft ? "fft" : "direct_sum";
-  out["query_us"] = microseconds_per_point(query, xy, ocean::TexelMethod::automatic, o.repeats);
-  std::cout << out.dump(2) << "\n";
+  nlohmann::json out = {{"scene", o.scene}, {"points", o.points}, {"fft_size", settings.size},
+      {"cascades", settings.cascade_count}, {"modes", query.mode_count()},
+      {"direct_sum_us_per_query", microseconds_per_point(query, xy, ocean::TexelMethod::direct_sum, o.repeats)},
+      {"fft_us_per_query", microseconds_per_point(query, xy, ocean::TexelMethod::fft, o.repeats)},
+      {"automatic_method", query.choose(o.points) == ocean::TexelMethod::fft ? "fft" : "direct_sum"},
+      {"query_us", microseconds_per_point(query, xy, ocean::TexelMethod::automatic, o.repeats)}};
+  cli::print_bench(out);
 }
+
+void declare(CLI::App& cmd, Options& o) {
+  cmd.add_option("--scene", o.scene, "built-in scene name or JSON file")->capture_default_str();
+  cmd.add_option("--points", o.points, "points per batch (one time), 1..1e6")->capture_default_str();
+  cmd.add_option("--repeats", o.repeats, "timed batches, 1..1000")->capture_default_str();
+  cli::add_quality_option(&cmd, o.quality, "high, as `morgana render`");
+}
+
 }  // namespace
 
 void morgana::cli::add_bench_ocean_query_command(CLI::App& bench) {
-  auto o = std::make_shared<Options>();
-  CLI::App* cmd = bench.add_subcommand(
-      "ocean-query", "CPU µs per point of the ocean surface query (height, normal, velocity), per texel method");
-  cmd->add_option("--scene", o->scene, "built-in scene name or JSON file")->capture_default_str();
-  cmd->add_option("--points", o->points, "points per batch (one time), 1..1e6")->capture_default_str();
-  cmd->add_option("--repeats", o->repeats, "timed batches, 1..1000")->capture_default_str();
-  cli::add_quality_option(cmd, o->quality, "high, as `morgana render`");
-  cmd->callback([o] { run(*o); });
+  add_command<Options>(bench, "ocean-query",
+                       "CPU µs per point of the ocean surface query (height, normal, velocity), per texel method",
+                       declare, run);
 }

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <ctime>
-#include <iostream>
-#include <memory>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -41,10 +39,8 @@ void run(const Options& o) {
   std::sort(ms.begin(), ms.end());
   std::sort(cpu_ms.begin(), cpu_ms.end());
   const atm::TableAccuracy accuracy = atm::measure_accuracy(profile, table);
-  nlohmann::json j;
-  j["profile"] = profile.name;
-  j["observer_height_m"] = settings.observer_height_m;
-  j["bands"] = table.bands_nm.size();
+  nlohmann::json j = {{"profile", profile.name}, {"observer_height_m", settings.observer_height_m},
+      {"bands", table.bands_nm.size()}};
   int most = 0;
   for (std::size_t band = 0; band < table.bands_nm.size(); ++band) most = std::max(most, table.axis.samples(band));
   j["samples_per_band"] = most;
@@ -64,17 +60,18 @@ void run(const Options& o) {
   j["status_mismatches"] = accuracy.status_mismatches;
   j["max_invariant_error"] = table.max_invariant_error;
   j["mean_steps_per_ray"] = static_cast<double>(table.trace_steps) / static_cast<double>(table.traced_rays);
-  std::cout << j.dump(2) << "\n";
+  morgana::cli::print_bench(j);
+}
+
+void declare(CLI::App& cmd, Options& o) {
+  cmd.add_option("--profile", o.profile, "built-in profile or JSON file")->capture_default_str();
+  cmd.add_option("--observer-height", o.observer_height_m, "observer height, m (default: the profile's)");
+  cmd.add_option("--runs", o.runs, "builds to time")->capture_default_str();
+  cmd.add_option("--threads", o.threads, "threads for the bands")->capture_default_str();
 }
 
 }  // namespace
 
 void morgana::cli::add_bench_refraction_command(CLI::App& bench) {
-  auto o = std::make_shared<Options>();
-  CLI::App* cmd = bench.add_subcommand("refraction", "Refraction table build time and error vs a tight reference");
-  cmd->add_option("--profile", o->profile, "built-in profile or JSON file")->capture_default_str();
-  cmd->add_option("--observer-height", o->observer_height_m, "observer height, m (default: the profile's)");
-  cmd->add_option("--runs", o->runs, "builds to time")->capture_default_str();
-  cmd->add_option("--threads", o->threads, "threads for the bands")->capture_default_str();
-  cmd->callback([o] { run(*o); });
+  add_command<Options>(bench, "refraction", "Refraction table build time and error vs a tight reference", declare, run);
 }

@@ -2,8 +2,6 @@
 // step that feeds it every frame, of the ocean's sky irradiance (`irradiance_us`) and of the frame's lighting for
 // host objects (`frame_lighting_us`, with the sun pass's box; `frame_lighting_own_box_us`, finding it).
 #include <chrono>
-#include <iostream>
-#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "bench/bench.hpp"
@@ -85,36 +83,32 @@ FrameLightingTimes median_frame_lighting_us(uint32_t calls) {
   return {morgana::cli::median(with_box), morgana::cli::median(without_box)};
 }
 
+const morgana::cli::ImageSize kTextureSize{2, 4096, "sky texture", 1, 100000};
+
 void run(const Options& o) {
-  morgana::require_range("--width", o.width, 2, 4096);
-  morgana::require_range("--height", o.height, 2, 4096);
-  morgana::require_range("--frames", o.frames, 1, 100000);
+  morgana::cli::require_image_options(o.width, o.height, o.frames, kTextureSize);
   auto ctx = morgana::Context::create({});
   morgana::sky::SkyTexturePass pass(*ctx);
   morgana::sky::SkyTextureReader reader(*ctx, pass);
   const morgana::sky::CookedSky sky = morgana::sky::cook(3.0, 0.1, 10.0 * kPi / 180.0);
-  nlohmann::json out;
-  out["device"] = ctx->device_name();
-  out["driver"] = ctx->driver_string();
-  out["width"] = o.width;
-  out["height"] = o.height;
-  out["median_ms"] = reader.median_pass_ms(sky, o.width, o.height, o.frames);
-  out["cook_ms"] = median_cook_ms(1000);
-  out["irradiance_us"] = median_irradiance_us(200);
+  nlohmann::json out = morgana::cli::gpu_bench_json(*ctx, o.width, o.height);
+  out.update({{"median_ms", reader.median_pass_ms(sky, o.width, o.height, o.frames)}, {"cook_ms", median_cook_ms(1000)},
+      {"irradiance_us", median_irradiance_us(200)}});
   const FrameLightingTimes lighting = median_frame_lighting_us(50);
   out["frame_lighting_us"] = lighting.with_box_us;
   out["frame_lighting_own_box_us"] = lighting.without_box_us;
-  std::cout << out.dump(2) << "\n";
+  morgana::cli::print_bench(out);
+}
+
+void declare(CLI::App& cmd, Options& o) {
+  morgana::cli::add_image_options(cmd, o.width, o.height, o.frames, kTextureSize);
 }
 
 }  // namespace
 
 void morgana::cli::add_bench_sky_command(CLI::App& bench) {
-  auto o = std::make_shared<Options>();
-  CLI::App* cmd = bench.add_subcommand(
-      "sky", "Median GPU time of the sky texture pass (turbidity 3, albedo 0.1, sun at 10 deg), of the CPU cook step and of the ocean's sky irradiance");
-  cmd->add_option("--width", o->width, "Sky texture width, 2..4096")->capture_default_str();
-  cmd->add_option("--height", o->height, "Sky texture height, 2..4096")->capture_default_str();
-  cmd->add_option("--frames", o->frames, "Timed frames")->capture_default_str();
-  cmd->callback([o] { run(*o); });
+  add_command<Options>(bench, "sky",
+                       "Median GPU time of the sky texture pass (turbidity 3, albedo 0.1, sun at 10 deg), of the CPU "
+                       "cook step and of the ocean's sky irradiance",
+                       declare, run);
 }

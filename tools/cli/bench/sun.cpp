@@ -3,9 +3,7 @@
 // it 2 deg up, JSON on stdout. lavapipe's per-pass timestamps are not reliable (its rasteriser threads run behind
 // the command stream); the sum, first to last timestamp, is.
 #include <algorithm>
-#include <iostream>
 #include <map>
-#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "bench/bench.hpp"
@@ -31,10 +29,10 @@ struct Options {
   std::string sky = "automatic";
 };
 
+const cli::ImageSize kFrameSize{16, 8192};
+
 void run(const Options& o) {
-  require_range("--width", o.width, 16, 8192);
-  require_range("--height", o.height, 16, 8192);
-  require_range("--frames", o.frames, 1, 10000);
+  cli::require_image_options(o.width, o.height, o.frames, kFrameSize);
   require_range("--fov-deg", o.fov_deg, 0.1, 120.0);
   auto ctx = Context::create({});
   const atmosphere::Profile profile = atmosphere::load_profile(o.profile);
@@ -69,38 +67,29 @@ void run(const Options& o) {
       for (const PassTime& t : timer.results()) times[t.name].push_back(t.ms);
     }
   }
-  nlohmann::json j;
-  j["device"] = ctx->device_name();
-  j["driver"] = ctx->driver_string();
-  j["width"] = o.width;
-  j["height"] = o.height;
-  j["frames"] = o.frames;
-  j["profile"] = o.profile;
-  j["sun_elevation_deg"] = o.elevation_deg;
-  j["fov_deg"] = o.fov_deg;
-  j["sky"] = o.sky;
-  j["dome_cells"] = dome_cells;
+  nlohmann::json j = cli::gpu_bench_json(*ctx, o.width, o.height);
+  j.update({{"frames", o.frames}, {"profile", o.profile}, {"sun_elevation_deg", o.elevation_deg},
+      {"fov_deg", o.fov_deg}, {"sky", o.sky}, {"dome_cells", dome_cells}});
   // One pass since the disc joined the sky's rendering: its time is the pair's (kept under both keys).
   const std::vector<double>& pass = times.count("sun.sky+disc") ? times["sun.sky+disc"] : times["sun.sky"];
   j["sky_pass_median_ms"] = median(pass);
   j["sun_pass_median_ms"] = median(pass);
   j["sky_plus_sun_median_ms"] = median(times["frame"]);
-  std::cout << j.dump(2) << "\n";
+  cli::print_bench(j);
+}
+
+void declare(CLI::App& cmd, Options& o) {
+  cli::add_image_options(cmd, o.width, o.height, o.frames, kFrameSize);
+  cmd.add_option("--profile", o.profile, "built-in profile or profile JSON file")->capture_default_str();
+  cmd.add_option("--elevation-deg", o.elevation_deg, "true sun elevation")->capture_default_str();
+  cmd.add_option("--fov-deg", o.fov_deg, "vertical field of view [0.1, 120]")->capture_default_str();
+  cmd.add_option("--sky", o.sky, "how the sky pass reads the sky texture: automatic, dome, per-pixel")
+      ->check(CLI::IsMember({"automatic", "dome", "per-pixel"}))
+      ->capture_default_str();
 }
 
 }  // namespace
 
 void morgana::cli::add_bench_sun_command(CLI::App& bench) {
-  auto o = std::make_shared<Options>();
-  CLI::App* cmd = bench.add_subcommand("sun", "GPU time of the sky pass and the sun pass");
-  cmd->add_option("--width", o->width, "frame width in pixels [16, 8192]")->capture_default_str();
-  cmd->add_option("--height", o->height, "frame height in pixels [16, 8192]")->capture_default_str();
-  cmd->add_option("--frames", o->frames, "timed frames (after 3 warm-up frames)")->capture_default_str();
-  cmd->add_option("--profile", o->profile, "built-in profile or profile JSON file")->capture_default_str();
-  cmd->add_option("--elevation-deg", o->elevation_deg, "true sun elevation")->capture_default_str();
-  cmd->add_option("--fov-deg", o->fov_deg, "vertical field of view [0.1, 120]")->capture_default_str();
-  cmd->add_option("--sky", o->sky, "how the sky pass reads the sky texture: automatic, dome, per-pixel")
-      ->check(CLI::IsMember({"automatic", "dome", "per-pixel"}))
-      ->capture_default_str();
-  cmd->callback([o] { run(*o); });
+  add_command<Options>(bench, "sun", "GPU time of the sky pass and the sun pass", declare, run);
 }

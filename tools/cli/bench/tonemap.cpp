@@ -6,9 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <glm/gtc/packing.hpp>
-#include <iostream>
 #include <map>
-#include <memory>
 #include <nlohmann/json.hpp>
 #include <vector>
 
@@ -22,8 +20,6 @@
 #include "morgana/tonemap/tonemapper.hpp"
 
 namespace {
-using morgana::cli::median;
-
 using namespace morgana;
 
 struct Options {
@@ -35,6 +31,7 @@ struct Options {
 };
 
 constexpr int kWarmupFrames = 3;
+const cli::ImageSize kFrameSize{16, 8192};
 
 // A sky gradient over five decades with a bright disc: the content only matters for its (absent) branches.
 std::vector<uint16_t> synthetic_hdr(uint32_t width, uint32_t height) {
@@ -89,9 +86,7 @@ Timings time_frames(Context& ctx, const Image& hdr, const Image& target, const t
 }
 
 void run(const Options& o) {
-  require_range("--width", o.width, 16, 8192);
-  require_range("--height", o.height, 16, 8192);
-  require_range("--frames", o.frames, 1, 10000);
+  cli::require_image_options(o.width, o.height, o.frames, kFrameSize);
   require_range("--hdr-scale", o.hdr_scale, 0.25, 1.0);
   const uint32_t hdr_width = std::max(1u, uint32_t(std::lround(o.hdr_scale * o.width)));
   const uint32_t hdr_height = std::max(1u, uint32_t(std::lround(o.hdr_scale * o.height)));
@@ -116,8 +111,8 @@ void run(const Options& o) {
     each.op = op;
     const Timings t = time_frames(*ctx, hdr, target, each, o.frames);
     transforms.push_back({{"operator", tonemap::operator_name(op)},
-                          {"median_ms", median(t.times.at("frame"))},
-                          {"display_median_ms", median(t.times.at("tonemap"))}});
+                          {"median_ms", cli::median(t.times.at("frame"))},
+                          {"display_median_ms", cli::median(t.times.at("tonemap"))}});
   }
   // Sun glare (glare.hpp) at the eye's strength, a 60 degree field: its passes' sum beside the frame.
   tonemap::Settings glared = settings;
@@ -126,44 +121,36 @@ void run(const Options& o) {
   const Timings with_glare = time_frames(*ctx, hdr, target, glared, o.frames);
   double glare_ms = 0.0;
   for (const std::string& name : with_glare.order)
-    if (name.rfind("glare.", 0) == 0) glare_ms += median(with_glare.times.at(name));
+    if (name.rfind("glare.", 0) == 0) glare_ms += cli::median(with_glare.times.at(name));
   destroy(*ctx, target);
   destroy(*ctx, hdr);
 
-  nlohmann::json j;
-  j["device"] = ctx->device_name();
-  j["driver"] = ctx->driver_string();
-  j["width"] = o.width;
-  j["height"] = o.height;
-  j["hdr_width"] = hdr_width;
-  j["hdr_height"] = hdr_height;
-  j["frames"] = o.frames;
-  j["operator"] = o.op;
-  j["target_format"] = o.srgb_target ? "B8G8R8A8_SRGB" : "B8G8R8A8_UNORM";
-  j["median_ms"] = median(chosen.times.at("frame"));
+  nlohmann::json j = cli::gpu_bench_json(*ctx, o.width, o.height);
+  j.update({{"hdr_width", hdr_width}, {"hdr_height", hdr_height}, {"frames", o.frames}, {"operator", o.op},
+      {"target_format", o.srgb_target ? "B8G8R8A8_SRGB" : "B8G8R8A8_UNORM"},
+      {"median_ms", cli::median(chosen.times.at("frame"))}});
   // lavapipe's timestamps can miss compute work that a later pass waits for; this one cannot.
-  j["submit_to_complete_median_ms"] = median(chosen.submit_to_complete_ms);
+  j["submit_to_complete_median_ms"] = cli::median(chosen.submit_to_complete_ms);
   j["passes"] = nlohmann::json::array();
   for (const std::string& name : chosen.order)
-    if (name != "frame") j["passes"].push_back({{"name", name}, {"median_ms", median(chosen.times.at(name))}});
+    if (name != "frame") j["passes"].push_back({{"name", name}, {"median_ms", cli::median(chosen.times.at(name))}});
   j["transforms"] = transforms;
-  j["glare"] = {{"median_ms", median(with_glare.times.at("frame"))},
+  j["glare"] = {{"median_ms", cli::median(with_glare.times.at("frame"))},
                 {"glare_passes_ms", glare_ms},
-                {"display_median_ms", median(with_glare.times.at("tonemap"))}};
-  std::cout << j.dump(2) << "\n";
+                {"display_median_ms", cli::median(with_glare.times.at("tonemap"))}};
+  cli::print_bench(j);
+}
+
+void declare(CLI::App& cmd, Options& o) {
+  cli::add_image_options(cmd, o.width, o.height, o.frames, kFrameSize);
+  cmd.add_option("--operator", o.op, "hue_preserving | pbr_neutral | uncharted2 | reinhard | reinhard_white | linear")
+      ->capture_default_str();
+  cmd.add_flag("--srgb-target", o.srgb_target, "B8G8R8A8_SRGB target (hardware encodes) instead of UNORM");
+  cmd.add_option("--hdr-scale", o.hdr_scale, "HDR size / target size, a render scale [0.25, 1]")->capture_default_str();
 }
 
 }  // namespace
 
 void morgana::cli::add_bench_tonemap_command(CLI::App& bench) {
-  auto o = std::make_shared<Options>();
-  CLI::App* cmd = bench.add_subcommand("tonemap", "GPU time of the tone-mapping passes on a synthetic HDR frame");
-  cmd->add_option("--width", o->width, "frame width in pixels [16, 8192]")->capture_default_str();
-  cmd->add_option("--height", o->height, "frame height in pixels [16, 8192]")->capture_default_str();
-  cmd->add_option("--frames", o->frames, "timed frames (after 3 warm-up frames)")->capture_default_str();
-  cmd->add_option("--operator", o->op, "hue_preserving | pbr_neutral | uncharted2 | reinhard | reinhard_white | linear")->capture_default_str();
-  cmd->add_flag("--srgb-target", o->srgb_target, "B8G8R8A8_SRGB target (hardware encodes) instead of UNORM");
-  cmd->add_option("--hdr-scale", o->hdr_scale, "HDR size / target size, a render scale [0.25, 1]")
-      ->capture_default_str();
-  cmd->callback([o] { run(*o); });
+  add_command<Options>(bench, "tonemap", "GPU time of the tone-mapping passes on a synthetic HDR frame", declare, run);
 }

@@ -32,18 +32,10 @@ void run_height(const HeightOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   const ocean::SurfaceSample s = query.query(xy, o.t);
   const double query_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
-  nlohmann::json out;
-  out["scene"] = o.scene;
-  out["x_m"] = o.x;
-  out["y_m"] = o.y;
-  out["t_s"] = o.t;
-  out["height_m"] = s.height_m;
-  out["normal"] = vector_json(s.normal);
-  out["velocity"] = vector_json(s.velocity);
-  out["grid_point_m"] = {s.grid_point_m.x, s.grid_point_m.y};
-  out["residual_m"] = s.residual_m;
-  out["iterations"] = s.iterations;
-  out["method"] = query.choose(1) == ocean::TexelMethod::fft ? "fft" : "direct_sum";
+  nlohmann::json out = {{"scene", o.scene}, {"x_m", o.x}, {"y_m", o.y}, {"t_s", o.t}, {"height_m", s.height_m},
+      {"normal", vector_json(s.normal)}, {"velocity", vector_json(s.velocity)},
+      {"grid_point_m", {s.grid_point_m.x, s.grid_point_m.y}}, {"residual_m", s.residual_m},
+      {"iterations", s.iterations}, {"method", query.choose(1) == ocean::TexelMethod::fft ? "fft" : "direct_sum"}};
   out["query_us"] = query_us;  // one point, the spectra at t included
   if (o.compare_gpu) {
     auto ctx = Context::create({});

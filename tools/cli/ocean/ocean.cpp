@@ -61,13 +61,9 @@ nlohmann::json stats_json(const StatsOptions& options, const ocean::Spectrum& sp
   const ocean::FieldStatistics stats = ocean::measure_field(field, spectrum.params().depth_m);
   const double total_mss = spectrum.slope_variance().total();
   const double resolved_mss = ocean::resolved_slope_variance(spectrum, cascade).total();
-  nlohmann::json out;
-  out["hs_m"] = stats.hs_m;
-  out["mean_square_slope"] = stats.mean_square_slope;
-  out["peak_period_s"] = stats.peak_period_s;
-  out["min_jacobian"] = stats.min_jacobian;
-  out["spectrum_hs_m"] = spectrum.significant_wave_height_m();
-  out["spectrum_peak_period_s"] = spectrum.peak_period_s();
+  nlohmann::json out = {{"hs_m", stats.hs_m}, {"mean_square_slope", stats.mean_square_slope},
+      {"peak_period_s", stats.peak_period_s}, {"min_jacobian", stats.min_jacobian},
+      {"spectrum_hs_m", spectrum.significant_wave_height_m()}, {"spectrum_peak_period_s", spectrum.peak_period_s()}};
   out["spectrum_mean_square_slope"] = total_mss;             // gravity and short waves
   out["resolved_mean_square_slope"] = resolved_mss;          // the grid's share (expected value)
   out["unresolved_mean_square_slope"] = total_mss - resolved_mss;  // what the BRDF adds

@@ -90,12 +90,9 @@ void write_table(std::ostream& out, const atm::RefractionTable& table, const Inp
 
 nlohmann::json summary(const Built& b) {
   const atm::RefractionTable& t = b.table;
-  nlohmann::json j;
-  j["profile"] = b.profile.name;
-  j["observer_height_m"] = t.settings.observer_height_m;
-  j["latitude_deg"] = b.profile.latitude_deg;
-  j["earth_radius_m"] = t.settings.earth_radius_m;
-  j["wavelength_nm"] = t.bands_nm[0];
+  nlohmann::json j = {{"profile", b.profile.name}, {"observer_height_m", t.settings.observer_height_m},
+      {"latitude_deg", b.profile.latitude_deg}, {"earth_radius_m", t.settings.earth_radius_m},
+      {"wavelength_nm", t.bands_nm[0]}};
   const atm::TableSample horizon = t.lookup(0, 0.0);
   j["refraction_at_horizon_arcmin"] =
       horizon.status == atm::RayStatus::escaped ? nlohmann::json(-horizon.true_altitude / arcmin) : nlohmann::json();

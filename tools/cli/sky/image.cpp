@@ -8,6 +8,7 @@
 #include <glm/glm.hpp>
 #include <memory>
 
+#include "common/command.hpp"
 #include "sky/sky.hpp"
 #include "image_io.hpp"
 #include "morgana/engine/error.hpp"
@@ -77,22 +78,24 @@ void run(const Options& o) {
   std::cout << "\n";
 }
 
+void declare(CLI::App& cmd, Options& o) {
+  cmd.add_option("--turbidity", o.turbidity, "Turbidity, 1..10")->required();
+  cmd.add_option("--albedo", o.albedo, "Ground albedo, 0..1")->capture_default_str();
+  cmd.add_option("--sun-elevation", o.sun_elevation_deg, "Sun elevation, -90..90 deg")->required();
+  cmd.add_option("--out", o.out, "Output file: .exr or .png")->required();
+  cmd.add_option("--width", o.width, "Picture width in pixels, 2..8192")->capture_default_str();
+  cmd.add_option("--height", o.height, "Picture height in pixels, 2..8192")->capture_default_str();
+  cmd.add_option("--texture-width", o.texture_width, "Sky texture width, 2..4096")->capture_default_str();
+  cmd.add_option("--texture-height", o.texture_height, "Sky texture height, 2..4096")->capture_default_str();
+}
+
 }  // namespace
 
 void morgana::cli::add_sky_image_command(CLI::App& sky) {
-  auto o = std::make_shared<Options>();
-  CLI::App* cmd = sky.add_subcommand(
-      "image",
+  add_command<Options>(
+      sky, "image",
       "Write the GPU sky texture as a lat-long picture of the sky dome (azimuth from the sun -180..180 deg left to "
       "right, elevation 90..0 deg top to bottom): .exr linear radiance (the authors' RGB units), .png scaled so the "
-      "brightest pixel more than 5 deg from the sun is 1, sRGB");
-  cmd->add_option("--turbidity", o->turbidity, "Turbidity, 1..10")->required();
-  cmd->add_option("--albedo", o->albedo, "Ground albedo, 0..1")->capture_default_str();
-  cmd->add_option("--sun-elevation", o->sun_elevation_deg, "Sun elevation, -90..90 deg")->required();
-  cmd->add_option("--out", o->out, "Output file: .exr or .png")->required();
-  cmd->add_option("--width", o->width, "Picture width in pixels, 2..8192")->capture_default_str();
-  cmd->add_option("--height", o->height, "Picture height in pixels, 2..8192")->capture_default_str();
-  cmd->add_option("--texture-width", o->texture_width, "Sky texture width, 2..4096")->capture_default_str();
-  cmd->add_option("--texture-height", o->texture_height, "Sky texture height, 2..4096")->capture_default_str();
-  cmd->callback([o] { run(*o); });
+      "brightest pixel more than 5 deg from the sun is 1, sRGB",
+      declare, run);
 }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "morgana/engine/export.hpp"
+#include "morgana/engine/non_copyable.hpp"
 
 namespace morgana {
 
@@ -65,13 +66,11 @@ class MORGANA_API ValidationLog {
 // Thread safety: record with a Context (and the Renderers on it, which share its frame loop) from one thread at a
 // time, or guard it yourself. morgana never touches the queue: the host owns all submission and synchronises its
 // queue itself (Vulkan's external-synchronisation rules); refraction tables build on morgana's own worker thread.
-class MORGANA_API Context {
+class MORGANA_API Context : NonCopyable {
  public:
   static std::unique_ptr<Context> create(const ContextOptions& options = {});
   static std::unique_ptr<Context> adopt(const HostInit& host);
   ~Context();
-  Context(const Context&) = delete;
-  Context& operator=(const Context&) = delete;
 
   VkInstance instance() const { return instance_; }
   VkPhysicalDevice physical_device() const { return physical_device_; }

@@ -10,6 +10,7 @@
 
 #include "morgana/engine/export.hpp"
 #include "morgana/engine/graph.hpp"
+#include "morgana/engine/non_copyable.hpp"
 #include "morgana/engine/resources.hpp"
 
 namespace morgana {
@@ -39,12 +40,10 @@ inline VkBufferView buffer_view(const graph::PassContext& pc, graph::BufferHandl
 
 inline constexpr uint64_t kTransientMaxAge = 8;  // frames
 
-class MORGANA_API Executor {
+class MORGANA_API Executor : NonCopyable {
  public:
   explicit Executor(Context& ctx);
   ~Executor();
-  Executor(const Executor&) = delete;
-  Executor& operator=(const Executor&) = delete;
 
   // The host's (or the caller's) physical resource behind an imported handle, for the next execute().
   void bind(graph::ImageHandle imported, const ImageRef& image);

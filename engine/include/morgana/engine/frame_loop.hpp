@@ -11,6 +11,7 @@
 #include <span>
 
 #include "morgana/engine/export.hpp"
+#include "morgana/engine/non_copyable.hpp"
 #include "morgana/engine/resources.hpp"
 
 namespace morgana {
@@ -34,12 +35,10 @@ struct StagingSlice {
   void* mapped = nullptr;
 };
 
-class MORGANA_API FrameLoop {
+class MORGANA_API FrameLoop : NonCopyable {
  public:
   explicit FrameLoop(Context& ctx);
   ~FrameLoop();  // runs every pending release: the host has waited for all frames (the teardown contract)
-  FrameLoop(const FrameLoop&) = delete;
-  FrameLoop& operator=(const FrameLoop&) = delete;
 
   // Starts (or continues) recording frame `info.index`; frees what completed frames held. Throws InputError when
   // the index goes backwards or frames_completed runs ahead of it.

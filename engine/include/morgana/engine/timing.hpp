@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "morgana/engine/export.hpp"
+#include "morgana/engine/non_copyable.hpp"
 
 namespace morgana {
 
@@ -17,12 +18,10 @@ struct PassTime {
   double ms = 0.0;
 };
 
-class MORGANA_API GpuTimer {
+class MORGANA_API GpuTimer : NonCopyable {
  public:
   GpuTimer(Context& ctx, uint32_t max_passes = 64);
   ~GpuTimer();
-  GpuTimer(const GpuTimer&) = delete;
-  GpuTimer& operator=(const GpuTimer&) = delete;
 
   void reset(VkCommandBuffer cmd);  // record before the first begin() of a frame
   void begin(VkCommandBuffer cmd, const std::string& name);

@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "morgana/engine/non_copyable.hpp"
+
 namespace morgana {
 class Context;
 }
@@ -22,12 +24,10 @@ struct FrameSlot {
   bool in_flight = false;  // submitted, its fence not yet seen signalled
 };
 
-class FrameSlots {
+class FrameSlots : NonCopyable {
  public:
   FrameSlots(Context& ctx, uint32_t count);
   ~FrameSlots();  // after every submission completed (the demo's teardown waits for all fences first)
-  FrameSlots(const FrameSlots&) = delete;
-  FrameSlots& operator=(const FrameSlots&) = delete;
 
   uint32_t count() const { return uint32_t(slots_.size()); }
   FrameSlot& of_frame(uint64_t frame) { return slots_[frame % slots_.size()]; }

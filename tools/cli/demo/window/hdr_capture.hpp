@@ -6,16 +6,15 @@
 
 #include <string>
 
+#include "morgana/engine/non_copyable.hpp"
 #include "morgana/engine/resources.hpp"
 
 namespace morgana::demo {
 
-class HdrCapture {
+class HdrCapture : NonCopyable {
  public:
   HdrCapture(Context& ctx, VkExtent2D extent, std::string path);
   ~HdrCapture();
-  HdrCapture(const HdrCapture&) = delete;
-  HdrCapture& operator=(const HdrCapture&) = delete;
 
   const ImageRef& image() const { return image_.ref; }  // the renderer's target
   void record(VkCommandBuffer cmd);  // after the renderer left image() in TRANSFER_SRC_OPTIMAL

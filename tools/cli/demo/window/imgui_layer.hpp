@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "morgana/engine/non_copyable.hpp"
+
 struct GLFWwindow;
 
 namespace morgana {
@@ -18,12 +20,10 @@ namespace morgana::demo {
 
 struct Swapchain;
 
-class ImGuiLayer {
+class ImGuiLayer : NonCopyable {
  public:
   ImGuiLayer(Context& ctx, GLFWwindow* window, uint32_t frames_in_flight);
   ~ImGuiLayer();  // after every frame that drew the panel has completed
-  ImGuiLayer(const ImGuiLayer&) = delete;
-  ImGuiLayer& operator=(const ImGuiLayer&) = delete;
 
   // Framebuffers for the swapchain's images (and the render pass and pipeline again when its format changed).
   // The caller has waited for every frame that used the old ones.

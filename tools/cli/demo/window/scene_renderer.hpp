@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "morgana/engine/frame_loop.hpp"
+#include "morgana/engine/non_copyable.hpp"
 #include "morgana/engine/resources.hpp"
 #include "morgana/engine/timing.hpp"
 #include "morgana/scene/scene.hpp"
@@ -30,14 +31,12 @@ struct NextUse {
   VkAccessFlags2 access;
 };
 
-class SceneRenderer {
+class SceneRenderer : NonCopyable {
  public:
   SceneRenderer(Context& ctx, uint32_t frames_in_flight);
   // The teardown contract: the host has waited for every frame it submitted, `frames_submitted` of them.
   void finish(uint64_t frames_submitted);
   ~SceneRenderer();  // after finish()
-  SceneRenderer(const SceneRenderer&) = delete;
-  SceneRenderer& operator=(const SceneRenderer&) = delete;
 
   // Throws InputError naming the key (the scene stays the previous one).
   void set_scene(const scene::Scene& scene);

@@ -8,17 +8,16 @@
 
 #include <string>
 
+#include "morgana/engine/non_copyable.hpp"
 #include "morgana/engine/resources.hpp"
 
 namespace morgana::demo {
 
-class Screenshot {
+class Screenshot : NonCopyable {
  public:
   enum class Of { frame, window };
   Screenshot(Context& ctx, const ImageRef& image, std::string path, Of of = Of::frame);
   ~Screenshot();
-  Screenshot(const Screenshot&) = delete;
-  Screenshot& operator=(const Screenshot&) = delete;
 
   void record(VkCommandBuffer cmd);
   void save() const;                 // after the frame completed

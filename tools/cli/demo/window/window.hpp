@@ -7,18 +7,17 @@
 #include <vector>
 
 #include "controls.hpp"
+#include "morgana/engine/non_copyable.hpp"
 
 struct GLFWwindow;
 
 namespace morgana::demo {
 
-class Window {
+class Window : NonCopyable {
  public:
   // Throws morgana::Error starting "no display:" when there is no display to open a window on.
   Window(VkExtent2D size, const std::string& title);
   ~Window();
-  Window(const Window&) = delete;
-  Window& operator=(const Window&) = delete;
 
   // The instance extensions GLFW needs for a surface on this window system (VK_KHR_surface + platform).
   std::vector<std::string> required_instance_extensions() const;

@@ -14,18 +14,15 @@
 #include "morgana/engine/executor.hpp"
 #include "morgana/engine/export.hpp"
 #include "morgana/engine/graph.hpp"
+#include "morgana/engine/non_copyable.hpp"
 #include "morgana/engine/resources.hpp"
 
 namespace morgana::atmosphere {
 
-inline constexpr VkFormat kRefractionTableFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
-
-class MORGANA_API RefractionTableGpu {
+class MORGANA_API RefractionTableGpu : NonCopyable {
  public:
   explicit RefractionTableGpu(Context& ctx);
   ~RefractionTableGpu();
-  RefractionTableGpu(const RefractionTableGpu&) = delete;
-  RefractionTableGpu& operator=(const RefractionTableGpu&) = delete;
 
   // Imports the image that holds `table` into the graph, with its upload pass first when the table is not
   // resident, and binds it on `executor`. Readers sample the returned handle (vertex or fragment) with sampler().

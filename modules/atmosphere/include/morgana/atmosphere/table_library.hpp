@@ -14,6 +14,7 @@
 #include "morgana/atmosphere/profile.hpp"
 #include "morgana/atmosphere/refraction_table.hpp"
 #include "morgana/engine/export.hpp"
+#include "morgana/engine/non_copyable.hpp"
 
 namespace morgana::atmosphere {
 
@@ -24,12 +25,10 @@ inline constexpr double kEyeHeightStep = 0.0025;  // relative
 inline constexpr double kNearbyEyeHeight = 0.05;
 inline constexpr std::size_t kTableLibrarySize = 64;
 
-class MORGANA_API TableLibrary {
+class MORGANA_API TableLibrary : NonCopyable {
  public:
   TableLibrary();
   ~TableLibrary();  // stops the worker after the build in progress
-  TableLibrary(const TableLibrary&) = delete;
-  TableLibrary& operator=(const TableLibrary&) = delete;
 
   // The eye height a table is built for (m): the nearest step of kEyeHeightStep.
   static double quantized_height(double eye_height_m);

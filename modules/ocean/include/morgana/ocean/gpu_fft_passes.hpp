@@ -8,6 +8,7 @@
 
 #include "morgana/engine/export.hpp"
 #include "morgana/engine/graph.hpp"
+#include "morgana/engine/non_copyable.hpp"
 #include "morgana/engine/pipeline.hpp"
 #include "morgana/engine/resources.hpp"
 #include "morgana/ocean/gpu_fft.hpp"
@@ -18,12 +19,10 @@ class Executor;
 
 namespace morgana::ocean {
 
-class MORGANA_API GpuFftPasses {
+class MORGANA_API GpuFftPasses : NonCopyable {
  public:
   explicit GpuFftPasses(Context& ctx);
   ~GpuFftPasses();
-  GpuFftPasses(const GpuFftPasses&) = delete;
-  GpuFftPasses& operator=(const GpuFftPasses&) = delete;
 
   // Size n (64..512) and planes per transform; when they change, the next graph uploads new twiddles (the old ones
   // go once the frames in flight have completed); returns whether anything changed.

@@ -16,6 +16,7 @@
 #include "morgana/engine/executor.hpp"
 #include "morgana/engine/export.hpp"
 #include "morgana/engine/graph.hpp"
+#include "morgana/engine/non_copyable.hpp"
 #include "morgana/engine/pipeline.hpp"
 #include "morgana/engine/resources.hpp"
 #include "morgana/ocean/ocean_waves.hpp"
@@ -66,12 +67,10 @@ struct SurfaceOutputs {
   double sea_horizon = 0.0;  // rad: the apparent altitude where this sea meets the sky (the band nearest 549 nm)
 };
 
-class MORGANA_API OceanSurfacePass {
+class MORGANA_API OceanSurfacePass : NonCopyable {
  public:
   explicit OceanSurfacePass(Context& ctx);
   ~OceanSurfacePass();
-  OceanSurfacePass(const OceanSurfacePass&) = delete;
-  OceanSurfacePass& operator=(const OceanSurfacePass&) = delete;
 
   // Declares "ocean surface" (graphics): reads waves.field (vertex + fragment), sky_texture (fragment, with
   // sky_sampler: SkyTexturePass::sampler()), refraction_table (the GPU copy of `table`, RefractionTableGpu::add;

@@ -8,6 +8,7 @@
 
 #include "morgana/engine/export.hpp"
 #include "morgana/engine/graph.hpp"
+#include "morgana/engine/non_copyable.hpp"
 #include "morgana/engine/pipeline.hpp"
 #include "morgana/engine/resources.hpp"
 #include "morgana/ocean/cascade.hpp"
@@ -65,12 +66,10 @@ struct OceanWavesOutputs {
   std::vector<Cascade> cascades;  // wave-number bands, for the surface's filtering ([Zhang 2015] eqs. 3.8-3.10)
 };
 
-class MORGANA_API OceanWaves {
+class MORGANA_API OceanWaves : NonCopyable {
  public:
   explicit OceanWaves(Context& ctx);
   ~OceanWaves();
-  OceanWaves(const OceanWaves&) = delete;
-  OceanWaves& operator=(const OceanWaves&) = delete;
 
   // Builds the cascades and h0 and uploads the mode records when anything but the choppiness changed; returns
   // whether it uploaded. Throws InputError for parameters out of range.

@@ -91,7 +91,9 @@ class MORGANA_API SurfaceQuery {
   };
 
  private:
-  TexelSource texels(double t, TexelMethod method, std::size_t point_count) const;
+  // The field's texels at t for a batch of points, after checking the batch (`api` names the caller in errors).
+  TexelSource texels(const char* api, std::span<const glm::dvec2> points, std::size_t out_size, double t,
+                     TexelMethod method) const;
 
   std::vector<Cascade> cascades_;
   std::vector<double> patch_m_;

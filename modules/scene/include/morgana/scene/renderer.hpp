@@ -20,6 +20,7 @@
 #include "morgana/engine/context.hpp"
 #include "morgana/engine/export.hpp"
 #include "morgana/engine/frame_loop.hpp"
+#include "morgana/engine/non_copyable.hpp"
 #include "morgana/engine/resources.hpp"
 #include "morgana/engine/timing.hpp"
 #include "morgana/scene/frame_lighting.hpp"
@@ -111,12 +112,10 @@ struct FrameReport {
 // The scene's own camera (position, yaw, pitch, roll, field of view) at the scene's width and height.
 MORGANA_API morgana::Camera scene_camera(const Scene& scene);
 
-class MORGANA_API Renderer {
+class MORGANA_API Renderer : NonCopyable {
  public:
   explicit Renderer(Context& ctx, const RendererOptions& options = {});
   ~Renderer();
-  Renderer(const Renderer&) = delete;
-  Renderer& operator=(const Renderer&) = delete;
 
   // Validates everything the scene names (ranges, enums, the date, the profile file, which is read here once)
   // and takes it; throws InputError naming the bad parameter. Cheap when nothing changed.

@@ -6,17 +6,16 @@
 
 #include "morgana/engine/executor.hpp"
 #include "morgana/engine/export.hpp"
+#include "morgana/engine/non_copyable.hpp"
 #include "morgana/engine/resources.hpp"
 #include "morgana/sky/sky_texture_pass.hpp"
 
 namespace morgana::sky {
 
-class MORGANA_API SkyTextureCache {
+class MORGANA_API SkyTextureCache : NonCopyable {
  public:
   SkyTextureCache(Context& ctx, SkyTexturePass& pass);
   ~SkyTextureCache();
-  SkyTextureCache(const SkyTextureCache&) = delete;
-  SkyTextureCache& operator=(const SkyTextureCache&) = delete;
 
   // Imports the texture (kSkyTextureWidth x kSkyTextureHeight) and, when `sky` differs from what it holds, adds
   // the pass that rewrites it. Readers use the returned handle as SkyTexturePass::add's. Call bind() on the

@@ -9,6 +9,7 @@
 
 #include "morgana/engine/export.hpp"
 #include "morgana/engine/graph.hpp"
+#include "morgana/engine/non_copyable.hpp"
 #include "morgana/engine/pipeline.hpp"
 #include "morgana/sky/sky_texture.hpp"
 
@@ -16,12 +17,10 @@ namespace morgana::sky {
 
 inline constexpr VkFormat kSkyTextureFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 
-class MORGANA_API SkyTexturePass {
+class MORGANA_API SkyTexturePass : NonCopyable {
  public:
   explicit SkyTexturePass(Context& ctx);
   ~SkyTexturePass();
-  SkyTexturePass(const SkyTexturePass&) = delete;
-  SkyTexturePass& operator=(const SkyTexturePass&) = delete;
 
   // Declares the compute pass "sky_texture" writing a transient width x height RGBA16F texture "sky_texture" of the
   // sky `sky`, and returns the written version. Cheap enough to call every frame: it copies the 128 bytes of push

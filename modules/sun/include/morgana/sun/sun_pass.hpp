@@ -19,6 +19,7 @@
 #include "morgana/engine/camera.hpp"
 #include "morgana/engine/export.hpp"
 #include "morgana/engine/graph.hpp"
+#include "morgana/engine/non_copyable.hpp"
 #include "morgana/engine/pipeline.hpp"
 #include "morgana/engine/resources.hpp"
 #include "morgana/sun/sun_bands.hpp"
@@ -45,12 +46,10 @@ struct SunFrame {
   bool reversed_z = false;       // the host depth's convention (add()'s host_depth): far is 0
 };
 
-class MORGANA_API SunPass {
+class MORGANA_API SunPass : NonCopyable {
  public:
   explicit SunPass(Context& ctx);
   ~SunPass();
-  SunPass(const SunPass&) = delete;
-  SunPass& operator=(const SunPass&) = delete;
 
   // The CPU table the pass plans with (bands, the sun's apparent box, the sea horizon); its GPU copy comes to
   // add() from atmosphere::RefractionTableGpu. The copy overload keeps the current table when equal.

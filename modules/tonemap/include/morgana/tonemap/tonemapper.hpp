@@ -14,6 +14,7 @@
 #include "morgana/engine/executor.hpp"
 #include "morgana/engine/export.hpp"
 #include "morgana/engine/graph.hpp"
+#include "morgana/engine/non_copyable.hpp"
 #include "morgana/engine/pipeline.hpp"
 #include "morgana/engine/resources.hpp"
 #include "morgana/tonemap/glare.hpp"
@@ -35,12 +36,10 @@ struct Stats {
   bool clamped_to_max = false;
 };
 
-class MORGANA_API Tonemapper {
+class MORGANA_API Tonemapper : NonCopyable {
  public:
   explicit Tonemapper(Context& ctx);
   ~Tonemapper();
-  Tonemapper(const Tonemapper&) = delete;
-  Tonemapper& operator=(const Tonemapper&) = delete;
 
   // Imports the persistent exposure state into `graph` and binds it in `executor` for its next execute().
   graph::BufferHandle import_state(graph::Graph& graph, Executor& executor);

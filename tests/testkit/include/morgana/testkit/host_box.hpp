@@ -6,6 +6,7 @@
 #include <glm/glm.hpp>
 
 #include "morgana/engine/context.hpp"
+#include "morgana/engine/non_copyable.hpp"
 #include "morgana/engine/pipeline.hpp"
 #include "morgana/engine/resources.hpp"
 
@@ -17,12 +18,10 @@ struct HostBox {
   glm::dvec3 radiance{0.0, 7.0, 0.0};  // written as is (the caller multiplies by the frame's pre-exposure)
 };
 
-class HostBoxPass {
+class HostBoxPass : NonCopyable {
  public:
   explicit HostBoxPass(Context& ctx);
   ~HostBoxPass();
-  HostBoxPass(const HostBoxPass&) = delete;
-  HostBoxPass& operator=(const HostBoxPass&) = delete;
 
   // Draws into `hdr` (COLOR_ATTACHMENT_OPTIMAL) with `depth` (DEPTH_STENCIL_ATTACHMENT_OPTIMAL) loaded, tested
   // (LESS, or GREATER with reversed-Z) and written; the images stay in those layouts. `first`: the host's geometry

@@ -10,6 +10,7 @@
 #include "morgana/engine/context.hpp"
 #include "morgana/engine/executor.hpp"
 #include "morgana/engine/graph.hpp"
+#include "morgana/engine/non_copyable.hpp"
 #include "morgana/engine/resources.hpp"
 
 namespace morgana::testkit {
@@ -17,12 +18,10 @@ namespace morgana::testkit {
 // Bytes of an RGBA16F image as floats.
 std::vector<float> halves_to_floats(std::span<const std::uint8_t> bytes);
 
-class Readback {
+class Readback : NonCopyable {
  public:
   explicit Readback(Context& ctx);
   ~Readback();
-  Readback(const Readback&) = delete;
-  Readback& operator=(const Readback&) = delete;
 
   // Adds the copy pass `name` reading `source` (described by `desc`, its format one of texel_size()'s); the copy
   // keeps the passes that write `source` alive. Bind with bind(), read after the frame has completed.

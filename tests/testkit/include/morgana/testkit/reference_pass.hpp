@@ -5,18 +5,17 @@
 #include <vulkan/vulkan.h>
 
 #include "morgana/engine/context.hpp"
+#include "morgana/engine/non_copyable.hpp"
 #include "morgana/engine/pipeline.hpp"
 #include "morgana/engine/resources.hpp"
 
 namespace morgana::testkit {
 
-class ReferencePass {
+class ReferencePass : NonCopyable {
  public:
   // The source texture (extent, RGBA16F) is made and filled here, once.
   ReferencePass(Context& ctx, VkExtent2D extent, VkFormat target_format);
   ~ReferencePass();
-  ReferencePass(const ReferencePass&) = delete;
-  ReferencePass& operator=(const ReferencePass&) = delete;
 
   // Draws into `target` (its contents discarded; left in COLOR_ATTACHMENT_OPTIMAL).
   void record(VkCommandBuffer cmd, const ImageRef& target) const;

@@ -11,6 +11,7 @@
 
 #include "morgana/engine/context.hpp"
 #include "morgana/engine/executor.hpp"
+#include "morgana/engine/non_copyable.hpp"
 #include "morgana/engine/resources.hpp"
 #include "morgana/sky/sky_texture_pass.hpp"
 #include "morgana/testkit/readback.hpp"
@@ -21,12 +22,10 @@ class GpuTimer;
 
 namespace morgana::sky {
 
-class SkyTextureReader {
+class SkyTextureReader : NonCopyable {
  public:
   SkyTextureReader(Context& ctx, SkyTexturePass& pass);
   ~SkyTextureReader();
-  SkyTextureReader(const SkyTextureReader&) = delete;
-  SkyTextureReader& operator=(const SkyTextureReader&) = delete;
 
   // The texture's texels as RGBA floats (from fp16), width x height, row 0 = horizon, column 0 = towards the sun.
   // With a timer, the passes ("sky_texture", "sky_readback") are timed.

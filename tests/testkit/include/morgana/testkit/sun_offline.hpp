@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "morgana/atmosphere/refraction_table_gpu.hpp"
+#include "morgana/engine/non_copyable.hpp"
 #include "morgana/engine/resources.hpp"
 #include "morgana/engine/timing.hpp"
 #include "morgana/sky/hosek_wilkie.hpp"
@@ -20,12 +21,10 @@ struct OfflineFrame {
   std::vector<std::string> executed_passes;
 };
 
-class OfflineRenderer {
+class OfflineRenderer : NonCopyable {
  public:
   OfflineRenderer(Context& ctx, uint32_t width, uint32_t height);
   ~OfflineRenderer();
-  OfflineRenderer(const OfflineRenderer&) = delete;
-  OfflineRenderer& operator=(const OfflineRenderer&) = delete;
 
   void set_sky(const sky::CookedSky& sky);  // uploads the sky texture (256 x 128 RGBA16F)
   // With a timer, each pass is timed under its name; `readback` false skips the copy (benchmarks).

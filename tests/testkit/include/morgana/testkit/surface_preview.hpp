@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "morgana/engine/camera.hpp"
+#include "morgana/engine/non_copyable.hpp"
 #include "morgana/engine/timing.hpp"
 #include "morgana/ocean/ocean_surface_pass.hpp"
 
@@ -33,12 +34,10 @@ struct SurfacePreviewImage {
   glm::dvec3 sky_irradiance{0.0};
 };
 
-class SurfacePreview {
+class SurfacePreview : NonCopyable {
  public:
   explicit SurfacePreview(Context& ctx);
   ~SurfacePreview();
-  SurfacePreview(const SurfacePreview&) = delete;
-  SurfacePreview& operator=(const SurfacePreview&) = delete;
 
   // Renders one frame (submit and wait). With `timer`, every pass is timed.
   SurfacePreviewImage render(const SurfacePreviewSettings& settings, GpuTimer* timer = nullptr);
