@@ -1,10 +1,17 @@
 #pragma once
-// One subcommand of a `morgana` command group: its options live as long as the command.
+// The `morgana` command groups and their subcommands.
 #include <CLI/CLI.hpp>
 #include <memory>
 #include <string>
 
 namespace morgana::cli {
+
+// A command group of `root` (`morgana <name> <subcommand>`): one of its subcommands must be given.
+inline CLI::App& add_group(CLI::App& root, const std::string& name, const std::string& description) {
+  CLI::App& group = *root.add_subcommand(name, description);
+  group.require_subcommand(1);
+  return group;
+}
 
 // Adds `name` to `group`: `declare` binds its flags to an Options that lives as long as the command, `run` runs
 // on the parsed values.

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "common/command.hpp"
 #include "ocean/ocean.hpp"
 #include "morgana/engine/context.hpp"
 #include "morgana/engine/error.hpp"
@@ -91,9 +92,8 @@ void run_stats(const StatsOptions& options) {
 }  // namespace
 
 void morgana::cli::add_ocean_commands(CLI::App& root) {
-  CLI::App* ocean = root.add_subcommand("ocean", "Ocean waves: spectrum and FFT wave field");
-  ocean->require_subcommand(1);
-  CLI::App* stats = ocean->add_subcommand("stats", "Statistics (JSON) of a wave field against its spectrum's");
+  CLI::App& ocean = add_group(root, "ocean", "Ocean waves: spectrum and FFT wave field");
+  CLI::App* stats = ocean.add_subcommand("stats", "Statistics (JSON) of a wave field against its spectrum's");
   auto options = std::make_shared<StatsOptions>();
   stats->add_option("--spectrum", options->spectrum, "pm (Pierson-Moskowitz) or jonswap")
       ->check(CLI::IsMember({"pm", "jonswap"}))
@@ -104,5 +104,5 @@ void morgana::cli::add_ocean_commands(CLI::App& root) {
   stats->add_option("--patch", options->patch_m, "patch size, m [0.1, 1e5] (default: 30 peak wavelengths)");
   stats->add_option("--seed", options->seed, "random seed of the initial amplitudes")->capture_default_str();
   stats->callback([options] { run_stats(*options); });
-  add_ocean_height_command(*ocean);
+  add_ocean_height_command(ocean);
 }

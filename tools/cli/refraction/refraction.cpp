@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "common/command.hpp"
 #include "common/plot.hpp"
 #include "morgana/atmosphere/gravity.hpp"
 #include "morgana/atmosphere/profiles.hpp"
@@ -146,11 +147,10 @@ void plot(const Built& b, Inputs in, const std::string& out_png) {
 }  // namespace
 
 void morgana::cli::add_refraction_commands(CLI::App& root) {
-  CLI::App* group = root.add_subcommand("refraction", "Astronomical refraction and mirages (atmosphere module)");
-  group->require_subcommand(1);
+  CLI::App& group = add_group(root, "refraction", "Astronomical refraction and mirages (atmosphere module)");
 
   auto table_in = std::make_shared<Inputs>();
-  CLI::App* table = group->add_subcommand("table", "CSV: apparent_deg,true_deg,refraction_arcmin,status,airmass");
+  CLI::App* table = group.add_subcommand("table", "CSV: apparent_deg,true_deg,refraction_arcmin,status,airmass");
   add_common(table, *table_in);
   table->add_option("--from", table_in->from_deg, "first apparent altitude, deg")->capture_default_str();
   table->add_option("--to", table_in->to_deg, "last apparent altitude, deg")->capture_default_str();
@@ -161,13 +161,13 @@ void morgana::cli::add_refraction_commands(CLI::App& root) {
   });
 
   auto summary_in = std::make_shared<Inputs>();
-  CLI::App* sum = group->add_subcommand("summary", "JSON: horizon refraction, sea horizon, folds, images, trapped rays");
+  CLI::App* sum = group.add_subcommand("summary", "JSON: horizon refraction, sea horizon, folds, images, trapped rays");
   add_common(sum, *summary_in);
   sum->callback([summary_in] { std::cout << summary(build(*summary_in)).dump(2) << "\n"; });
 
   auto plot_in = std::make_shared<Inputs>();
   auto out = std::make_shared<std::string>("curve.png");
-  CLI::App* pl = group->add_subcommand("plot", "PNG of the transfer curve with folds and the sea horizon marked");
+  CLI::App* pl = group.add_subcommand("plot", "PNG of the transfer curve with folds and the sea horizon marked");
   add_common(pl, *plot_in);
   pl->add_option("--out", *out, "PNG file (the CSV data is written next to it)")->capture_default_str();
   pl->callback([plot_in, out] {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "common/command.hpp"
 #include "morgana/engine/context.hpp"
 #include "report/frame.hpp"
 #include "report/ocean.hpp"
@@ -35,8 +36,7 @@ void add_report(CLI::App& report, const char* name, const char* description, con
 }  // namespace
 
 void morgana::cli::add_report_commands(CLI::App& root) {
-  CLI::App& report = *root.add_subcommand("report", "Error against run time for each quality setting (CSV + PNG)");
-  report.require_subcommand(1);
+  CLI::App& report = add_group(root, "report", "Error against run time for each quality setting (CSV + PNG)");
   add_report(report, "all", "Every report: sky, refraction, ocean, frame and quality", "report", "output folder",
              [](const std::string& out, Sweep sweep) {
                auto ctx = Context::create({});

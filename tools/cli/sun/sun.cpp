@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "common/command.hpp"
 #include "image_io.hpp"
 #include "morgana/atmosphere/profiles.hpp"
 #include "morgana/engine/context.hpp"
@@ -81,8 +82,7 @@ struct Renderer {
 }  // namespace
 
 void morgana::cli::add_sun_commands(CLI::App& root) {
-  CLI::App& sun = *root.add_subcommand("sun", "The sun: position, refracted images, green flash");
-  sun.require_subcommand(1);
+  CLI::App& sun = add_group(root, "sun", "The sun: position, refracted images, green flash");
 
   auto pos = std::make_shared<std::tuple<std::string, double, double>>("", 0.0, 0.0);
   CLI::App* position = sun.add_subcommand("position", "True solar elevation/azimuth (NOAA/Meeus) as JSON");
