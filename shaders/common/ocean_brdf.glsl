@@ -123,10 +123,12 @@ real ocean_filtered_variance(real resolved_variance, real normal_weight) {
   return w_r * w_r * resolved_variance;
 }
 
-// The light on a level surface: the sky's irradiance plus the sun's disc (solid angle pi r^2 at its true sine of
-// elevation). What whitecaps are lit by, and the white the `daylight` white balance shows neutral.
-vec3 ocean_level_irradiance(IN(vec3) sky_irradiance, IN(vec3) sun_radiance, real sun_angular_radius, real sun_sine) {
-  return sky_irradiance + sun_radiance * (OCEAN_PI * sun_angular_radius * sun_angular_radius * max(sun_sine, 0.0));
+// The light on a level surface: the sky's irradiance plus the sun's disc (its mean radiance over the solid angle
+// pi r^2, at its true sine of elevation). What whitecaps are lit by, and the white the `daylight` white balance
+// shows neutral.
+vec3 ocean_level_irradiance(IN(vec3) sky_irradiance, IN(vec3) sun_mean_radiance, real sun_angular_radius,
+                            real sun_sine) {
+  return sky_irradiance + sun_mean_radiance * (OCEAN_PI * sun_angular_radius * sun_angular_radius * max(sun_sine, 0.0));
 }
 
 // Whitecap coverage in the style of Dupuy & Bruneton 2012: the fraction of the pixel whose Jacobian is below the
@@ -166,6 +168,13 @@ real ocean_disc_row_half_width(real row_altitude, real sun_altitude, real radius
   return acos(max(cos_offset, -1.0));
 }
 
+// The mean limb darkening over the whole disc: the area-weighted mean of sum_i c_i mu^i, mu^2 = 1 - r^2, is
+// sum_i c_i 2 / (i + 2).
+vec3 ocean_disc_limb_darkening(vec3 limb[6]) {
+  return limb[0] + (2.0 / 3.0) * limb[1] + 0.5 * limb[2] + 0.4 * limb[3] + (1.0 / 3.0) * limb[4]
+       + (2.0 / 7.0) * limb[5];
+}
+
 // Tap k of `count` over the image's altitude interval [lowest, highest]: altitude = centre + half sin(theta) with
 // theta uniform, so taps crowd the ends and a round disc's area comes out exact (its width ~ cos theta).
 void ocean_image_tap(int k, int count, real lowest, real highest, OUT(real) altitude, OUT(real) weight) {
@@ -189,6 +198,46 @@ void ocean_row_direction(real elevation, IN(vec2) sun_horizontal, IN(mat3) to_ta
 vec2 ocean_facet_slope_rate(IN(vec3) v, IN(vec3) l, IN(vec3) dl) {
   vec3 h = v + l;
   return vec2(-(dl.x * h.z - h.x * dl.z) / (h.z * h.z), -(dl.y * h.z - h.y * dl.z) / (h.z * h.z));
+}
+
+// The disc's limb darkening sum_i c_i mu^i per channel (limb[i]: c_i of each channel), by Horner.
+vec3 ocean_limb_darkening(vec3 limb[6], real mu) {
+  return limb[0] + mu * (limb[1] + mu * (limb[2] + mu * (limb[3] + mu * (limb[4] + mu * limb[5]))));
+}
+
+// The limb darkening of a row of the sun's image as the glitter sees it: its mean over the row's azimuth offsets
+// delta in [-half_width, half_width], weighted by the slope Gaussian p(slope0 + slope_rate delta) that
+// ocean_slope_pdf_row integrates. With delta = half_width sin(theta) the disc's mu is chord cos(theta) (chord:
+// the row's half-chord in disc radii; a disc this small is flat), smooth in theta, so 6 Gauss-Legendre nodes in
+// theta over the row's part within 3 standard deviations of the weight's peak hold the mean: a rough sea averages
+// the whole row, a calm one sees the limb where it mirrors the sun.
+vec3 ocean_row_limb_darkening(vec3 limb[6], IN(vec2) slope0, IN(vec2) slope_rate, IN(vec2) sigma_sq, real half_width,
+                              real chord) {
+  real A = slope_rate.x * slope_rate.x / sigma_sq.x + slope_rate.y * slope_rate.y / sigma_sq.y;
+  real B = slope0.x * slope_rate.x / sigma_sq.x + slope0.y * slope_rate.y / sigma_sq.y;
+  // The weight's peak and 3 standard deviations, in half-widths; the window is their part of the row (the peak
+  // itself may lie past the row's end: the weight is measured from the row's point nearest to it).
+  real peak = A > 0.0 ? -B / (A * half_width) : 0.0;
+  real nearest = clamp(peak, -1.0, 1.0);
+  real reach = A > 0.0 ? 3.0 / (sqrt(A) * half_width) : 2.0;
+  real theta_lo = asin(clamp(min(peak - reach, nearest), -1.0, 1.0));
+  real theta_hi = asin(clamp(max(peak + reach, nearest), -1.0, 1.0));
+  real theta_mid = 0.5 * (theta_hi + theta_lo), theta_half = 0.5 * (theta_hi - theta_lo);
+  vec3 sum = vec3(0.0);
+  real total = 0.0;
+  for (int j = 0; j < 6; ++j) {  // Gauss-Legendre: the nodes +-0.932470, +-0.661209, +-0.238619 and their weights
+    int pair = j / 2;
+    real node = (pair == 0 ? 0.9324695142031521 : pair == 1 ? 0.6612093864662645 : 0.2386191860831969)
+              * (j % 2 == 0 ? -1.0 : 1.0);
+    real node_weight = pair == 0 ? 0.1713244923791704 : pair == 1 ? 0.3607615730481386 : 0.4679139345726910;
+    real theta = theta_mid + theta_half * node;
+    real offset = sin(theta) - peak, nearest_offset = nearest - peak;  // from the peak, in half-widths
+    real w = node_weight * cos(theta)
+           * exp(-0.5 * A * half_width * half_width * (offset * offset - nearest_offset * nearest_offset));
+    sum += w * ocean_limb_darkening(limb, chord * cos(theta));
+    total += w;
+  }
+  return total > 0.0 ? sum / total : ocean_limb_darkening(limb, chord * sqrt(1.0 - nearest * nearest));
 }
 
 // A row's share of the glitter per unit radiance and per radian of row height: the slope density integrated over

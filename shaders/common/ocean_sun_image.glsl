@@ -23,15 +23,18 @@ vec4 ocean_refraction_sample(sampler2D table, IN(OceanSunImage) sun, real appare
 
 // The row of the sun's image at apparent altitude `apparent`, for a sun whose true centre is at `sun_altitude`
 // (the observer's, or a shifted frame's): false when that ray does not reach the disc; else the half-width of the
-// row in azimuth (rad) and its radiance (extinguished along the refracted ray's own air mass; no limb darkening).
+// row in azimuth (rad), its half-chord in disc radii (for ocean_row_limb_darkening) and its disc-centre radiance
+// (extinguished along the refracted ray's own air mass).
 bool ocean_sun_image_row(sampler2D table, IN(OceanSunImage) sun, real apparent, real sun_altitude,
-                         OUT(real) half_width, OUT(vec3) radiance) {
+                         OUT(real) half_width, OUT(real) chord, OUT(vec3) radiance) {
   vec4 s = ocean_refraction_sample(table, sun, apparent);
   half_width = 0.0;
+  chord = 0.0;
   radiance = vec3(0.0);
   if (s.y != REFRACTION_ESCAPED) return false;
   half_width = ocean_disc_row_half_width(s.x, sun_altitude, sun.angular_radius);
   if (half_width <= 0.0) return false;
+  chord = half_width * cos(s.x) / sun.angular_radius;
   radiance = sun.radiance * exp(-sun.optical_depth * (s.z - sun.reference_air_mass));
   return true;
 }

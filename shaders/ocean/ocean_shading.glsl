@@ -1,9 +1,10 @@
 // The sea's light ([Zhang 2015] §3.3.2, eqs. 3.10-3.18): the normal from the cascades that the footprint resolves, the
 // slope variance of everything it does not (along / across the wind from the world footprint J J^T), then
 // reflected sky (mean Fresnel, eq. 3.16; sky texture in the reflected direction, eq. 3.17), light from the water
-// body (eq. 3.18), the sun's glitter integrated over the refracted sun's image (eq. 3.14 per image row) and
-// whitecaps. Evaluated per pixel (ocean_surface.frag, footprint from screen derivatives) or per grid vertex
-// (ocean_surface_gouraud.*, footprint of the grid cell: the waves between pixel and cell go into the variance).
+// body (eq. 3.18), the sun's glitter integrated over the refracted sun's image (eq. 3.14 per image row, with the
+// row's mean limb darkening) and whitecaps. Evaluated per pixel (ocean_surface.frag, footprint from screen
+// derivatives) or per grid vertex (ocean_surface_gouraud.*, footprint of the grid cell: the waves between pixel and
+// cell go into the variance).
 // Include after common/* and ocean/ocean_surface_layout.glsl.
 
 const int sun_taps = 4;  // rows of the sun's image per pixel (only where the slope lobe reaches the image)
@@ -87,6 +88,8 @@ vec4 ocean_shade(vec2 sea_offset, vec3 view_in, vec2 geometry, vec2 sea_dx, vec2
   // reflected ray reaches the observer's height about 2 d further on, where the sun stands 2 d / R higher.
   // No branch on the uniform "any image" flag: lavapipe re-optimises a shader at every draw for each uniform that
   // decides a branch or a loop (measured: ~5 ms a frame here); the flag zeroes the tap count instead.
+  vec3 limb[6];
+  for (int i = 0; i < 6; ++i) limb[i] = surface.sun_limb_darkening[i].xyz;
   vec3 sun;
   {
     float sun_horizontal_length = length(surface.sun_direction.xy);
@@ -110,20 +113,23 @@ vec4 ocean_shade(vec2 sea_offset, vec3 view_in, vec2 geometry, vec2 sea_dx, vec2
     int taps = sun_taps * int(surface.sun_image_visible > 0.5) * int(mahalanobis < sun_lobe_cutoff) * int(l.z > 0.0);
     vec3 rows = vec3(0.0);
     for (int k = 0; k < taps; ++k) {
-      float apparent, weight, half_width;
+      float apparent, weight, half_width, chord;
       vec3 radiance, lk, dk;
       ocean_image_tap(k, sun_taps, lowest, highest, apparent, weight);
-      if (!ocean_sun_image_row(refraction_table, surface_sun(), apparent, sun_altitude, half_width, radiance))
+      if (!ocean_sun_image_row(refraction_table, surface_sun(), apparent, sun_altitude, half_width, chord, radiance))
         continue;
       ocean_row_direction(apparent - bending, sun_horizontal, to_tangent, lk, dk);
-      rows += radiance * (weight * ocean_sun_row(v_t, lk, dk, sigma_sq, half_width));
+      vec3 darkening = ocean_row_limb_darkening(limb, ocean_facet_slope(v_t, lk), ocean_facet_slope_rate(v_t, lk, dk),
+                                                sigma_sq, half_width, chord);
+      rows += radiance * darkening * (weight * ocean_sun_row(v_t, lk, dk, sigma_sq, half_width));
     }
     sun = taps > 0 ? ocean_sun_factor(v_t, l, sigma_sq) * rows : vec3(0.0);  // no image: nothing, never 0 x inf
   }
 
   // Whitecaps: a diffuse white lit by the sky and the sun.
-  vec3 irradiance = ocean_level_irradiance(surface.sky_irradiance, surface.sun_radiance, surface.sun_angular_radius,
-                                           surface.sun_direction.z);
+  vec3 irradiance = ocean_level_irradiance(surface.sky_irradiance,
+                                           surface.sun_radiance * ocean_disc_limb_darkening(limb),
+                                           surface.sun_angular_radius, surface.sun_direction.z);
   vec3 whitecap = surface.foam_albedo * irradiance / OCEAN_PI;
   float coverage = clamp(foam, 0.0, 1.0);
   vec3 seen = ocean_haze(mix(sky + water + sun, whitecap, coverage), geometry.y, -normalize(v.xy));

@@ -45,6 +45,7 @@ struct OceanSurfaceUniforms {
   vec4 eye_patch_y;          // the same for y
   vec4 haze_rayleigh;        // xyz: sea-level Rayleigh scattering per channel (1/m; 0: no haze), w: scale height (m)
   vec4 haze_aerosol;         // xyz: sea-level aerosol extinction per channel (1/m), w: scale height (m)
+  vec4 sun_limb_darkening[6];  // xyz: the disc's limb darkening sum_i c_i mu^i, coefficient c_i per channel
   // The draw: the sea (underlay 0) or the underlay (1: the undisplaced sea behind the sea, at underlay_depth in
   // NDC), and the pre-exposure (the factor every radiance written is multiplied by).
   float underlay;

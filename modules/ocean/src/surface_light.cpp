@@ -7,6 +7,7 @@
 #include "morgana/sky/colour.hpp"
 #include "morgana/sky/sky_sh9.hpp"
 #include "morgana/sky/solar.hpp"
+#include "common/glsl_cpp.hpp"
 
 namespace morgana::ocean {
 
@@ -25,6 +26,34 @@ glm::dvec3 disc_centre_rgb(double turbidity, double elevation) {
   const double floor = 1e-6 * std::max({rgb.r, rgb.g, rgb.b, 1e-300});
   return glm::max(rgb, glm::dvec3(floor));
 }
+// Per channel c_i = RGB(S c_i(lambda)) / RGB(S) for the disc-centre spectrum S. A channel the spectrum leaves out
+// of gamut (a low sun's blue) has no meaningful ratio; it takes green's (its radiance is floored to ~0 anyway).
+std::array<glm::dvec3, 6> channel_limb_darkening(const sky::Spectrum& centre) {
+  const glm::dvec3 centre_rgb = sky::spectrum_to_linear_srgb(centre);
+  std::array<sky::Spectrum, 6> weighted{};
+  for (int band = 0; band < sky::kSpectralBands; ++band) {
+    const std::array<double, 6> c = sky::solar_limb_coefficients(band);
+    // The centre spectrum holds the darkening at mu = 1, sum c_i: 1 to within the tables' rounding, or 0 where
+    // the model has no disc data (its UV band: the centre is 0 there too).
+    const double at_centre = c[0] + c[1] + c[2] + c[3] + c[4] + c[5];
+    for (int i = 0; i < 6; ++i) weighted[i][band] = at_centre > 0.0 ? centre[band] * c[i] / at_centre : 0.0;
+  }
+  std::array<glm::dvec3, 6> limb{};
+  if (!(centre_rgb.g > 0.0)) {  // no disc light at all (a hazy sun on the horizon): the 560 nm band's shape
+    const std::array<double, 6> c = sky::solar_limb_coefficients(6);
+    for (int i = 0; i < 6; ++i) limb[i] = glm::dvec3(c[i] / (c[0] + c[1] + c[2] + c[3] + c[4] + c[5]));
+    return limb;
+  }
+  const double brightest = std::max({centre_rgb.r, centre_rgb.g, centre_rgb.b});
+  for (int i = 0; i < 6; ++i) {
+    const glm::dvec3 rgb = sky::spectrum_to_linear_srgb(weighted[i]);
+    for (int c = 0; c < 3; ++c) {
+      const int from = centre_rgb[c] > 1e-3 * brightest ? c : 1;
+      limb[i][c] = rgb[from] / centre_rgb[from];
+    }
+  }
+  return limb;
+}
 }  // namespace
 
 SunLight sun_light(double turbidity, double sun_true_elevation) {
@@ -33,6 +62,7 @@ SunLight sun_light(double turbidity, double sun_true_elevation) {
   const double other = reference <= 80 * kDegree ? reference + 10 * kDegree : reference - 10 * kDegree;
   SunLight light;
   light.radiance = disc_centre_rgb(turbidity, reference);
+  light.limb_darkening = channel_limb_darkening(sky::solar_spectrum(turbidity, reference, 0.0));
   light.reference_air_mass = air_mass(reference);
   // L = L0 exp(-tau m): tau from the lower (more air) and the higher of the two elevations.
   const glm::dvec3 other_radiance = disc_centre_rgb(turbidity, other);
@@ -43,6 +73,11 @@ SunLight sun_light(double turbidity, double sun_true_elevation) {
   for (int c = 0; c < 3; ++c)
     light.optical_depth[c] = std::max(std::log(high[c] / low[c]) / air_mass_step, 0.0);
   return light;
+}
+
+glm::dvec3 disc_mean_radiance(const SunLight& light) {
+  std::array<glm::dvec3, 6> limb = light.limb_darkening;
+  return light.radiance * glsl::ocean_disc_limb_darkening(limb.data());
 }
 
 glm::dvec3 sky_irradiance(const sky::CookedSky& sky) { return sky::sky_sh9(sky, 0.0).up_irradiance; }

@@ -81,6 +81,7 @@ SurfaceSetup surface_setup(const OceanWavesOutputs& waves, const atmosphere::Ref
   u.sun_radiance = glm::vec3(frame.sun.radiance);
   u.sun_reference_air_mass = float(frame.sun.reference_air_mass);
   u.sun_optical_depth = glm::vec3(frame.sun.optical_depth);
+  for (int i = 0; i < 6; ++i) u.sun_limb_darkening[i] = glm::vec4(glm::vec3(frame.sun.limb_darkening[i]), 0.0f);
   u.sun_angular_radius = float(sky::kSolarRadius);
   // The apparent altitudes whose rays reach the sun's disc (one interval around all of its images).
   const auto intervals = table.apparent_intervals_imaging(row, sun_altitude - sky::kSolarRadius,

@@ -39,9 +39,11 @@ struct SurfaceUniforms {
   glm::vec2 unresolved_slope_variance, depth_projection;
   glm::vec4 patch_m, wavelength_m, resolved_along, resolved_across, eye_patch_x, eye_patch_y;
   glm::vec4 haze_rayleigh, haze_aerosol;
+  glm::vec4 sun_limb_darkening[6];  // xyz: the disc's limb coefficient c_i per channel (SunLight::limb_darkening)
   float underlay, underlay_depth, pre_exposure, block_end;  // the draw (ocean_surface_layout.glsl)
 };
-static_assert(sizeof(SurfaceUniforms) == 64 + 24 * 16);
+static_assert(sizeof(SurfaceUniforms) == 64 + 30 * 16);
+static_assert(offsetof(SurfaceUniforms, sun_limb_darkening) == 64 + 23 * 16);
 // std140 places a vec2 at a multiple of 8 and a vec3/vec4 at a multiple of 16: the C++ offsets must agree.
 static_assert(offsetof(SurfaceUniforms, sun_image_altitudes) == 64 + 3 * 16);
 static_assert(offsetof(SurfaceUniforms, downwind) == 64 + 6 * 16);

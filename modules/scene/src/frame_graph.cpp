@@ -49,8 +49,8 @@ constexpr double kSunMeterFraction = 1.0 / 64.0;
 glm::dvec3 daylight_illuminant(const Scene& scene) {
   const SunPosition sun = sun_position(scene);
   const glm::dvec3 sky = ocean::sky_irradiance(sky::cook(scene.sky.turbidity, scene.sky.albedo, sun.elevation));
-  return glsl::ocean_level_irradiance(sky, ocean::sun_light(scene.sky.turbidity, sun.elevation).radiance,
-                                      sky::kSolarRadius, std::sin(sun.elevation));
+  const glm::dvec3 sun_radiance = ocean::disc_mean_radiance(ocean::sun_light(scene.sky.turbidity, sun.elevation));
+  return glsl::ocean_level_irradiance(sky, sun_radiance, sky::kSolarRadius, std::sin(sun.elevation));
 }
 
 // The display reads pre-exposed radiance: its cd/m^2 per unit is luminance_scale / pre-exposure (the metering

@@ -11,6 +11,7 @@
 #include "gpu_test.hpp"
 #include "morgana/ocean/surface_light.hpp"
 #include "morgana/ocean/whitecaps.hpp"
+#include "morgana/scene/frame_lighting.hpp"
 #include "morgana/scene/renderer.hpp"
 #include "morgana/sky/hosek_wilkie.hpp"
 #include "morgana/sky/solar.hpp"
@@ -44,9 +45,9 @@ TEST_F(Foam, WhitecapsAreBrighterThanTheSeaAroundThemAndTakeTheIlluminantsColour
   // The illuminant the whitecaps are lit by: the sky's irradiance and the sun's, on a horizontal surface.
   const double elevation = glm::radians(scene.sun.elevation_deg);
   const glm::dvec3 sky = morgana::ocean::sky_irradiance(morgana::sky::cook(scene.sky.turbidity, scene.sky.albedo, elevation));
-  const double sun_solid_angle = M_PI * morgana::sky::kSolarRadius * morgana::sky::kSolarRadius;
+  // The sun's from the host's directional light (it integrates the disc the sun pass draws, limb darkening included).
   const glm::dvec3 illuminant =
-      sky + morgana::ocean::sun_light(scene.sky.turbidity, elevation).radiance * sun_solid_angle * std::sin(elevation);
+      sky + morgana::scene::frame_lighting(scene).sun.irradiance * std::sin(elevation);
   const glm::dvec2 illuminant_xy = chromaticity(illuminant);
 
   const morgana::Camera camera = morgana::scene::scene_camera(scene);

@@ -22,9 +22,10 @@ void main() {
     return;
   }
   vec3 colour = sample_sky(sky_texture, ray, surface.sun_direction);
-  float half_width;
-  vec3 radiance;
-  if (ocean_sun_image_row(refraction_table, surface_sun(), apparent, surface.sun_true_altitude, half_width, radiance)) {
+  float half_width, chord;
+  vec3 radiance;  // the disc-centre radiance: the preview draws the disc without limb darkening
+  if (ocean_sun_image_row(refraction_table, surface_sun(), apparent, surface.sun_true_altitude, half_width, chord,
+                          radiance)) {
     float horizontal = length(ray.xy) * length(surface.sun_direction.xy);
     float offset = acos(clamp(dot(ray.xy, surface.sun_direction.xy) / max(horizontal, 1e-12), -1.0, 1.0));
     if (offset <= half_width) colour += radiance;

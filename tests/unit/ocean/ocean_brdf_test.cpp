@@ -3,10 +3,12 @@
 // reference-code bug that morgana fixes (docs/design.md §9.5).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 
 #include "common/glsl_cpp.hpp"
+#include "morgana/sky/solar.hpp"
 
 namespace morgana::ocean {
 namespace {
@@ -152,8 +154,9 @@ TEST(OceanBrdf, ConservesEnergy) {
 }
 
 // The sun's reflection by brute force: the fraction of the visible slopes whose mirror direction falls in the
-// sun's disc, weighted by Fresnel and the height-correlated Smith shadowing with the library erfc (eq. 3.13).
-double brute_force_sun(const dvec3& v, const dvec3& sun, const dvec2& sigma_sq) {
+// sun's disc, weighted by Fresnel and the height-correlated Smith shadowing with the library erfc (eq. 3.13), and
+// by the disc's limb darkening sum_i limb[i] mu^i where given.
+double brute_force_sun(const dvec3& v, const dvec3& sun, const dvec2& sigma_sq, const double* limb = nullptr) {
   auto slope_of = [&](const dvec3& l) { const dvec3 h = v + l; return dvec2(-h.x / h.z, -h.y / h.z); };
   auto lambda = [&](const dvec3& d) {
     const double horizontal = d.x * d.x + d.y * d.y;
@@ -182,18 +185,27 @@ double brute_force_sun(const dvec3& v, const dvec3& sun, const dvec2& sigma_sq) 
       const double vf = glm::dot(v, f);
       if (vf <= 0) continue;
       const dvec3 r = 2.0 * vf * f - v;
-      if (glm::dot(r, sun) < cos_radius) continue;
+      const double cos_gamma = glm::dot(r, sun);
+      if (cos_gamma < cos_radius) continue;
+      double darkening = 1.0;
+      if (limb) {
+        const double s = std::sqrt(std::max(1.0 - cos_gamma * cos_gamma, 0.0)) / std::sin(kSunRadius);
+        const double mu = std::sqrt(std::max(1.0 - s * s, 0.0));
+        darkening = 0.0;
+        for (int k = 5; k >= 0; --k) darkening = darkening * mu + limb[k];
+      }
       const double pdf = std::exp(-0.5 * (zeta.x * zeta.x / sigma_sq.x + zeta.y * zeta.y / sigma_sq.y)) /
                          (2 * kPi * std::sqrt(sigma_sq.x * sigma_sq.y));
       const double fresnel = 0.02 + 0.98 * std::pow(1 - vf, 5);
-      total += pdf * vf / (f.z * v.z) * fresnel / (1 + lambda_v + lambda(r)) * step.x * step.y;
+      total += darkening * pdf * vf / (f.z * v.z) * fresnel / (1 + lambda_v + lambda(r)) * step.x * step.y;
     }
   return total;
 }
 
 // The shader's sun term for an unrefracted disc: rows of the disc (ocean_image_tap, 4 as in the shader), each
-// integrated over its azimuth extent, times the Fresnel-shadowing factor at the centre. Tangent frame = world.
-double shader_sun(const dvec3& v, const dvec3& sun, const dvec2& sigma_sq, int taps) {
+// integrated over its azimuth extent and, where given, darkened by its mean limb darkening (one channel's
+// coefficients), times the Fresnel-shadowing factor at the centre. Tangent frame = world.
+double shader_sun(const dvec3& v, const dvec3& sun, const dvec2& sigma_sq, int taps, const double* limb = nullptr) {
   const double sun_altitude = std::asin(sun.z);
   const dvec2 sun_horizontal = glm::normalize(dvec2(sun.x, sun.y));
   const glm::dmat3 identity(1.0);
@@ -203,8 +215,16 @@ double shader_sun(const dvec3& v, const dvec3& sun, const dvec2& sigma_sq, int t
     glsl::ocean_image_tap(k, taps, sun_altitude - kSunRadius, sun_altitude + kSunRadius, altitude, weight);
     dvec3 l, along_row;
     glsl::ocean_row_direction(altitude, sun_horizontal, identity, l, along_row);
-    rows += weight * glsl::ocean_sun_row(v, l, along_row, sigma_sq,
-                                         glsl::ocean_disc_row_half_width(altitude, sun_altitude, kSunRadius));
+    const double half_width = glsl::ocean_disc_row_half_width(altitude, sun_altitude, kSunRadius);
+    double darkening = 1.0;
+    if (limb) {
+      dvec3 channel[6];
+      for (int i = 0; i < 6; ++i) channel[i] = dvec3(limb[i]);
+      darkening = glsl::ocean_row_limb_darkening(channel, glsl::ocean_facet_slope(v, l),
+                                                 glsl::ocean_facet_slope_rate(v, l, along_row), sigma_sq, half_width,
+                                                 half_width * std::cos(altitude) / kSunRadius).x;
+    }
+    rows += weight * darkening * glsl::ocean_sun_row(v, l, along_row, sigma_sq, half_width);
   }
   return glsl::ocean_sun_factor(v, sun, sigma_sq) * rows;
 }
@@ -232,6 +252,28 @@ TEST(OceanBrdf, SunTermMatchesBruteForceAtSunsetZenithAngles) {
       }
   std::printf("  sun term vs brute force, sun zenith 80-89 deg: worst relative difference %.3g "
               "(eq. 3.14 with a point sun: %.3g)\n", worst, worst_point);
+}
+
+// The glitter of a limb-darkened disc (the model's 560 nm band): each row's mean darkening in the shader's sum
+// against the brute force darkening every reflected direction; calm and rough seas, the sun low and lower.
+TEST(OceanBrdf, LimbDarkenedSunTermMatchesBruteForce) {
+  const std::array<double, 6> limb = sky::solar_limb_coefficients(6);
+  double worst = 0, darkening = 0;
+  for (const dvec2 sigma_sq : {dvec2(0.012, 0.007), dvec2(2e-4, 1e-4)})
+    for (double sun_zenith_deg : {83.0, 88.0})
+      for (double view_elevation_deg : {3.0, 8.0}) {
+        const dvec3 sun = direction(sun_zenith_deg * kDegree, 0.3);
+        const dvec3 v = direction(kPi / 2 - view_elevation_deg * kDegree, 0.3 + kPi);
+        const double want = brute_force_sun(v, sun, sigma_sq, limb.data());
+        const double got = shader_sun(v, sun, sigma_sq, 4, limb.data());
+        worst = std::max(worst, std::abs(got / want - 1));
+        darkening = std::max(darkening, want / brute_force_sun(v, sun, sigma_sq));
+        EXPECT_NEAR(got / want, 1.0, 0.02) << "sigma^2 " << sigma_sq.x << " sun zenith " << sun_zenith_deg
+                                           << " view elevation " << view_elevation_deg;
+      }
+  EXPECT_LT(darkening, 0.9);  // the limb takes a real share of the glitter
+  std::printf("  limb-darkened sun term vs brute force: worst relative difference %.3g (darkening <= %.3f)\n", worst,
+              darkening);
 }
 
 TEST(OceanBrdf, ImageRowIntegralIsTheGaussianOverTheRow) {

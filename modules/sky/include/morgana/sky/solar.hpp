@@ -1,5 +1,7 @@
 #pragma once
 // The Hosek-Wilkie 2013 solar radiance (spectral only), with limb darkening, in double precision.
+#include <array>
+
 #include "morgana/engine/export.hpp"
 #include "morgana/sky/hosek_wilkie.hpp"
 
@@ -15,5 +17,9 @@ inline constexpr double kSolarRadius = 0.255 * 3.14159265358979323846 / 180.0;
 // outside [1, 10], a band outside [0, 10], view_elevation outside [-pi/2, pi/2] or gamma outside [0, pi].
 MORGANA_API double solar_radiance(double turbidity, int band, double view_elevation, double gamma);
 MORGANA_API Spectrum solar_spectrum(double turbidity, double view_elevation, double gamma);
+
+// The limb darkening of `band` (0..10) as the model writes it: radiance / disc-centre radiance = sum_i c_i mu^i,
+// i = 0..5, mu the cosine on the solar surface (solar_disc_mu in shaders/common/hosek_wilkie_sun.glsl).
+MORGANA_API std::array<double, 6> solar_limb_coefficients(int band);
 
 }  // namespace morgana::sky
