@@ -123,6 +123,31 @@ real ocean_filtered_variance(real resolved_variance, real normal_weight) {
   return w_r * w_r * resolved_variance;
 }
 
+// The reflected sky over the slope lobe (eq. 3.17 without its one mirror direction): a facet of slope zeta about
+// the resolved normal (tangent frame: z along it) has the normal direction m = (-zeta, 1), is seen in proportion
+// to its projected area max(v . m, 0) = v_z - |v_xy| u (u: the slope along the view's horizontal direction, the
+// one that moves the mirrored ray up and down the sky) and mirrors v into r. Tap k of `count`: the midpoint rule
+// in u over the visible facets within 3 sigma (u < v_z / |v_xy|), weighted by the Gaussian and the projected
+// area, at the mean slope across given u. The caller divides by the weights' sum (0: no facet within 3 sigma faces
+// the eye). count 1: the mirror direction alone, weight 1. A facet mirroring below the horizon sees the horizon
+// (the sea beyond it, at grazing, reflects the sky there almost wholly).
+void ocean_sky_tap(int k, int count, IN(vec3) v, IN(vec2) sigma_sq, OUT(vec3) r, OUT(real) weight) {
+  real v_horizontal = length(vec2(v.x, v.y));
+  vec2 h = v_horizontal > 1e-6 ? vec2(v.x, v.y) / v_horizontal : vec2(1.0, 0.0), a = vec2(-h.y, h.x);
+  real s_hh = h.x * h.x * sigma_sq.x + h.y * h.y * sigma_sq.y;
+  real s_ha = h.x * a.x * sigma_sq.x + h.y * a.y * sigma_sq.y;
+  real u_lo = -3.0 * sqrt(s_hh), u_hi = min(3.0 * sqrt(s_hh), v.z / max(v_horizontal, 1e-6));
+  real u = count == 1 ? 0.0 : u_lo + (real(k) + 0.5) * (u_hi - u_lo) / real(count);
+  vec2 zeta = u * h + (u * s_ha / s_hh) * a;
+  vec3 m = vec3(-zeta, 1.0);
+  r = reflect(-v, m / length(m));
+  r = vec3(r.x, r.y, max(r.z, 0.0));
+  r = length(r) > 1e-6 ? r / length(r) : vec3(0.0, 0.0, 1.0);  // straight down: any horizon, none is nearer
+  weight = count == 1 ? 1.0
+         : u_hi > u_lo ? exp(-0.5 * u * u / s_hh) * max(dot(v, m), 0.0)
+         : 0.0;
+}
+
 // The light on a level surface: the sky's irradiance plus the sun's disc (its mean radiance over the solid angle
 // pi r^2, at its true sine of elevation). What whitecaps are lit by, and the white the `daylight` white balance
 // shows neutral.

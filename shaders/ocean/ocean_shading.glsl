@@ -8,6 +8,11 @@
 // Include after common/* and ocean/ocean_surface_layout.glsl.
 
 const int sun_taps = 4;  // rows of the sun's image per pixel (only where the slope lobe reaches the image)
+#ifdef OCEAN_VERTEX_LIGHTING
+const int sky_taps = 1;  // the mirror direction of the resolved normal (ocean_sky_tap)
+#else
+layout(constant_id = 0) const int sky_taps = 4;  // SurfaceFrame::sky_taps, the pipeline's specialization constant
+#endif
 // Whether the slope lobe reaches the sun's image: the facet slope is differenced over sun_lobe_step (rad) of sun
 // altitude and scaled to half the image's altitude span, i.e. by 0.5 / sun_lobe_step (written out: the float
 // quotient would round differently).
@@ -73,15 +78,29 @@ vec4 ocean_shade(vec2 sea_offset, vec3 view_in, vec2 geometry, vec2 sea_dx, vec2
 
   // Sky (eqs. 3.15-3.17): the reflected ray leaves the sea `bending` below the apparent altitude it reaches the
   // observer's height at (the view ray's path mirrored), so the sky is read at its elevation plus the bending.
-  float bending = geometry.x;
-  vec3 r = reflect(-v, n);
-  float r_horizontal = length(r.xy);
-  float reflected_apparent = asin(clamp(r.z, -1.0, 1.0)) + bending;
-  vec2 r_azimuth = r_horizontal > 1e-6 ? r.xy / r_horizontal : vec2(0.0, 1.0);
-  vec3 sky_direction = vec3(r_azimuth * cos(reflected_apparent), sin(reflected_apparent));
+  // Per pixel the sky is read across the slope lobe (ocean_sky_tap, sky_taps lookups); per vertex in the mirror
+  // direction alone. No facet facing the eye within 3 sigma (a resolved facet turned away): the horizon.
+  // The bending turns each reflected ray up in its vertical plane: (cos e, sin e) -> (cos(e + b), sin(e + b)).
+  float bending = geometry.x, cos_bending = cos(bending), sin_bending = sin(bending);
+  mat3 to_world = transpose(to_tangent);
+  vec3 sky_sum = vec3(0.0);
+  float sky_weight = 0.0;
+  for (int k = 0; k < sky_taps; ++k) {
+    vec3 r_t;
+    float weight;
+    ocean_sky_tap(k, sky_taps, v_t, sigma_sq, r_t, weight);
+    vec3 r = to_world * r_t;
+    float r_horizontal = length(r.xy);
+    vec2 r_azimuth = r_horizontal > 1e-6 ? r.xy / r_horizontal : vec2(0.0, 1.0);
+    vec3 sky_direction = vec3(r_azimuth * (r_horizontal * cos_bending - r.z * sin_bending),
+                              r.z * cos_bending + r_horizontal * sin_bending);
+    sky_sum += weight * sample_sky(sky_texture, sky_direction, surface.sun_direction);
+    sky_weight += weight;
+  }
   float sigma_view = sqrt(ocean_variance_along(v_t, sigma_sq));
   float mean_fresnel = ocean_mean_fresnel(v_t.z, sigma_view);
-  vec3 sky = mean_fresnel * sample_sky(sky_texture, sky_direction, surface.sun_direction);
+  vec3 sky = mean_fresnel * (sky_weight > 0.0 ? sky_sum / sky_weight : sample_sky(sky_texture, vec3(-v.xy, 0.0),
+                                                                                     surface.sun_direction));
   vec3 water = (1.0 - mean_fresnel) * surface.sea_colour * surface.sky_irradiance / OCEAN_PI;
 
   // Sun (eq. 3.14 integrated over the refracted sun's image, row by row through the refraction table). The

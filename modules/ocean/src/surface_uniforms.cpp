@@ -34,6 +34,7 @@ void validate_frame(const SurfaceFrame& f, const atmosphere::RefractionTable& ta
   require_range("foam jacobian", f.foam_jacobian, -1, 1);
   require_range("choppiness", f.choppiness, 0, 4);
   require_range("grid cell (px)", f.grid_cell_px, 2, 64);
+  require_range("sky taps", f.sky_taps, 1, 16);
   if (f.haze_turbidity != 0.0) require_range("haze turbidity (0: none)", f.haze_turbidity, 1, 10);
   require_range("pre-exposure", f.pre_exposure, 1e-12, 1);
   require_range("sun direction (length)", glm::length(f.sun_direction), 0.999, 1.001);

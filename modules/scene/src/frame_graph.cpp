@@ -236,6 +236,7 @@ SceneImages build_scene(graph::Graph& g, Executor& executor, FrameModules& m, co
     surface.pre_exposure = pre_exposure;
     surface.grid_cell_px = scene.ocean.grid_cell_px;
     surface.per_pixel_shading = scene.ocean.shading == "pixel";
+    surface.sky_taps = scene.ocean.sky_taps;
     surface.depth_holds_host_geometry = images.host_geometry;
     double resolved_mss = 0.0;
     for (const ocean::SlopeVariance& cascade : waves.resolved_slope_variance) resolved_mss += cascade.total();

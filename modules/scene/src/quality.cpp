@@ -9,9 +9,9 @@ namespace morgana::scene {
 
 QualitySettings quality_settings(Quality q) {
   switch (q) {
-    case Quality::low: return {128, 2, 10.0, "vertex", "automatic"};
-    case Quality::high: return {256, 4, 6.0, "pixel", "automatic"};
-    case Quality::reference: return {512, 4, 2.0, "pixel", "per-pixel"};
+    case Quality::low: return {128, 2, 10.0, "vertex", 1, "automatic"};
+    case Quality::high: return {256, 4, 6.0, "pixel", 4, "automatic"};
+    case Quality::reference: return {512, 4, 2.0, "pixel", 16, "per-pixel"};
   }
   throw Error("quality_settings: unknown preset");
 }
@@ -42,6 +42,7 @@ Scene with_quality(const Scene& scene, Quality q) {
   if (s.ocean.grid_cell_px == 0.0)
     s.ocean.grid_cell_px = std::clamp(double(s.height) / kMinimumGridRows, 2.0, preset.grid_cell_px);
   if (s.ocean.shading == "preset") s.ocean.shading = preset.ocean_shading;
+  if (s.ocean.sky_taps == 0) s.ocean.sky_taps = preset.sky_taps;
   if (s.sky.shading == "preset") s.sky.shading = preset.sky_shading;
   s.quality = quality_name(q);
   return s;

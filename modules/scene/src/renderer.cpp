@@ -102,7 +102,7 @@ void Renderer::set_scene(const Scene& scene) {
   PreparedScene prepared = prepare(drawn, impl_->prepared ? &*impl_->prepared : nullptr);  // throws first
   impl_->modules.tables.set_inputs(prepared.profile, prepared.table_settings);
   // The sea's shading pipeline is compiled here, not in the first record() that draws it.
-  if (drawn.ocean.enabled) impl_->modules.surface.prepare(drawn.ocean.shading == "pixel");
+  if (drawn.ocean.enabled) impl_->modules.surface.prepare(drawn.ocean.shading == "pixel", drawn.ocean.sky_taps);
   impl_->given_scene = scene;
   impl_->scene = std::move(drawn);
   impl_->prepared = std::move(prepared);

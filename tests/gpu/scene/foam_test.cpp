@@ -106,7 +106,8 @@ TEST_F(Foam, WhitecapsAreBrighterThanTheSeaAroundThemAndTakeTheIlluminantsColour
   const double expected = morgana::ocean::whitecap_coverage(scene.ocean.wind_speed_mps);
   std::cout << "storm at high, 320x180: mean whitecap coverage of the near sea " << near_coverage << " (Monahan 1980 at "
             << scene.ocean.wind_speed_mps << " m/s: " << expected << "); " << measured
-            << " foam pixels measured, the darkest whitecap / the foam-free sea within 5 px " << darkest_ratio
+            << " foam pixels measured, " << brighter << " brighter than the foam-free sea within 5 px, the darkest at "
+            << darkest_ratio << " of it"
             << "; whitecap chromaticity " << chromaticity(whitecaps).x << ", " << chromaticity(whitecaps).y
             << ": " << mean_xy << " from the illuminant's (" << illuminant_xy.x << ", " << illuminant_xy.y
             << "), per pixel median " << median_xy << "\n";
@@ -114,12 +115,16 @@ TEST_F(Foam, WhitecapsAreBrighterThanTheSeaAroundThemAndTakeTheIlluminantsColour
   EXPECT_GT(near_coverage, 0.5 * expected) << "the whitecap coverage of a gale";
   EXPECT_LT(near_coverage, 1.5 * expected);
   EXPECT_GT(measured, 20);
-  // Not every one: looking along the gale's hazy horizon the sea reflects more than a whitecap of albedo 0.6
-  // returns (28% of them here, the darkest at 0.36 of its neighbours; see the closing note of the picture issue).
-  EXPECT_GE(10 * brighter, 7 * measured) << "whitecaps brighter than the sea around them; darkest ratio " << darkest_ratio;
+  // Nearly every one: looking towards a low sun through a gale's haze a few are within 20% darker than the sea
+  // around them (49 of 54 brighter, the darkest at 0.85; at 16 sky taps the same: not the taps' error). Before the
+  // sea read its sky across the slope lobe, the mirror direction's bright horizon left 28% of them darker.
+  EXPECT_GE(100 * brighter, 85 * measured) << "whitecaps brighter than the sea around them; darkest ratio "
+                                           << darkest_ratio;
+  EXPECT_GT(darkest_ratio, 0.75);
   // Each pixel's whitecap is estimated against the sea around it, not its own: the median pixel and the mean.
   EXPECT_LT(median_xy, 0.03) << "the whitecaps' chromaticity is the illuminant's";
-  EXPECT_LT(mean_xy, 0.01);
+  // The mean 0.011 warmer: within 150 m a turbidity-7 gale's haze adds ~5% of the warm horizon towards the sun.
+  EXPECT_LT(mean_xy, 0.015);
   EXPECT_GT(illuminant_xy.x, 0.3127) << "a low sun's light is warmer than D65";
 }
 

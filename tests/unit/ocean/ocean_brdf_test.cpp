@@ -3,11 +3,13 @@
 // reference-code bug that morgana fixes (docs/design.md §9.5).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
 
 #include "common/glsl_cpp.hpp"
+#include "morgana/sky/hosek_wilkie.hpp"
 #include "morgana/sky/solar.hpp"
 
 namespace morgana::ocean {
@@ -274,6 +276,63 @@ TEST(OceanBrdf, LimbDarkenedSunTermMatchesBruteForce) {
   EXPECT_LT(darkening, 0.9);  // the limb takes a real share of the glitter
   std::printf("  limb-darkened sun term vs brute force: worst relative difference %.3g (darkening <= %.3f)\n", worst,
               darkening);
+}
+
+// The sky a rough sea reflects, read across the slope lobe (ocean_sky_tap) against brute force over the slope
+// Gaussian (each facet seen in proportion to its projected area, mirroring below the horizon onto the horizon), on
+// the Hosek-Wilkie sky of a sun 4 deg up: views 3-30 deg down towards, across and away from the sun, slope
+// variances from a calm sea's to a gale's. The mirror direction alone is up to 3.3x too bright (a grazing view of
+// a rough sea towards the sun reads the bright horizon for every facet); `high`'s 4 taps come within 15% of the
+// lobe's mean, `reference`'s 16 within 7% (2 taps: 40%).
+TEST(OceanBrdf, SkyTapsHoldTheReflectedLobesMean) {
+  const sky::CookedSky sky = sky::cook(3.0, 0.1, 4.0 * kDegree);  // the sun along +x
+  const auto radiance = [&](const dvec3& r) {
+    return sky::sky_rgb(sky, std::acos(std::clamp(r.z, 0.0, 1.0)), std::atan2(r.y, r.x)).g;
+  };
+  const auto taps_mean = [&](const dvec3& v, const dvec2& sigma_sq, int count) {
+    double sum = 0, weights = 0;
+    for (int k = 0; k < count; ++k) {
+      dvec3 r;
+      double weight = 0;
+      glsl::ocean_sky_tap(k, count, v, sigma_sq, r, weight);
+      sum += weight * radiance(r);
+      weights += weight;
+    }
+    return sum / weights;
+  };
+  double worst[3] = {0, 0, 0};  // 1, 4, 16 taps
+  for (const dvec2 sigma_sq : {dvec2(0.002, 0.001), dvec2(0.012, 0.007), dvec2(0.04, 0.03)})
+    for (const double view_elevation_deg : {3.0, 10.0, 30.0})
+      for (const double view_azimuth_deg : {180.0, 90.0, 0.0}) {  // towards the sun (v points back), side, away
+        const dvec3 v = direction(kPi / 2 - view_elevation_deg * kDegree, view_azimuth_deg * kDegree);
+        const int n = 400;
+        const dvec2 sigma = glm::sqrt(sigma_sq);
+        double sum = 0, total = 0;
+        for (int i = 0; i < n; ++i)
+          for (int j = 0; j < n; ++j) {
+            const dvec2 zeta = dvec2(-5.0 + 10.0 * (i + 0.5) / n, -5.0 + 10.0 * (j + 0.5) / n) * sigma;
+            const dvec3 m(-zeta.x, -zeta.y, 1.0);
+            const double w = std::exp(-0.5 * (zeta.x * zeta.x / sigma_sq.x + zeta.y * zeta.y / sigma_sq.y)) *
+                             std::max(glm::dot(v, m), 0.0);
+            dvec3 r = glm::reflect(-v, glm::normalize(m));
+            r.z = std::max(r.z, 0.0);
+            sum += w * radiance(glm::normalize(r));
+            total += w;
+          }
+        const double want = sum / total;
+        const int counts[3] = {1, 4, 16};
+        for (int c = 0; c < 3; ++c) {
+          const double error = std::abs(taps_mean(v, sigma_sq, counts[c]) / want - 1);
+          worst[c] = std::max(worst[c], error);
+          const double bound = counts[c] == 16 ? 0.07 : counts[c] == 4 ? 0.16 : HUGE_VAL;
+          EXPECT_LT(error, bound) << counts[c] << " taps, slope variance " << sigma_sq.x << ", view "
+                                  << view_elevation_deg << " deg down at azimuth " << view_azimuth_deg;
+        }
+      }
+  EXPECT_GT(worst[0], 2.0);  // the mirror direction alone
+  EXPECT_LT(worst[2], worst[1]);
+  std::printf("  reflected sky across the lobe vs brute force, worst: mirror direction %.3g, 4 taps %.3g, 16 taps "
+              "%.3g\n", worst[0], worst[1], worst[2]);
 }
 
 TEST(OceanBrdf, ImageRowIntegralIsTheGaussianOverTheRow) {

@@ -7,8 +7,10 @@
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <glm/vec3.hpp>
+#include <tuple>
 #include <vector>
 
 #include "morgana/atmosphere/refraction_table.hpp"
@@ -52,6 +54,8 @@ struct SurfaceFrame {
   // Quality: shade every pixel (the per-pixel normal resolves waves down to the pixel) or every grid vertex (waves
   // between the pixel and the cell go into the BRDF variance; ~25x cheaper at 6 px cells: the lavapipe setting).
   bool per_pixel_shading = false;
+  // Per-pixel shading's sky lookups across the slope lobe (ocean_sky_tap), [1, 16]; 1: the mirror direction alone.
+  std::uint32_t sky_taps = 1;
   // The depth buffer's convention (Camera::depth_projection, Camera::reversed_z), and whether it already holds the
   // host's opaque geometry (loaded and tested against; else cleared to the far value).
   glm::dvec2 depth_projection{1.0, -0.05};
@@ -80,7 +84,7 @@ class MORGANA_API OceanSurfacePass : NonCopyable {
   // Throws InputError for frame values out of range or a camera height that is not the table's observer height.
   // Makes the pipelines a shading draws with (its own and the per-pixel underlay's) ahead of the first add() that
   // uses them (add() makes them otherwise).
-  void prepare(bool per_pixel_shading);
+  void prepare(bool per_pixel_shading, std::uint32_t sky_taps = 1);
 
   SurfaceOutputs add(graph::Graph& graph, Executor& executor, const OceanWavesOutputs& waves,
                      graph::ImageHandle refraction_table,
@@ -89,12 +93,12 @@ class MORGANA_API OceanSurfacePass : NonCopyable {
                      graph::ImageHandle foam = {});
 
  private:
-  const Pipeline& pipeline(bool per_pixel_shading, bool foam_aov);
+  const Pipeline& pipeline(bool per_pixel_shading, bool foam_aov, std::uint32_t sky_taps);
   void ensure_indices(std::uint32_t columns, std::uint32_t rows);
   graph::BufferHandle import_indices(graph::Graph& graph, Executor& executor);
 
   Context& ctx_;
-  Pipeline pipelines_[2][2]{};  // [per-pixel shading][foam AOV]
+  std::map<std::tuple<bool, bool, std::uint32_t>, Pipeline> pipelines_;  // (per-pixel, foam AOV, sky taps)
   VkSampler field_sampler_ = VK_NULL_HANDLE;
   VkSampler table_sampler_ = VK_NULL_HANDLE;
   // The grid's triangles: rebuilt when the grid's columns change (a new target size), uploaded by the next frame's

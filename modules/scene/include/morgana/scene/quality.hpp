@@ -17,8 +17,9 @@ namespace morgana::scene {
 
 enum class Quality {
   low,        // CPU rasterisers, CI: 128² x 2 cascades, 10 px cells shaded per vertex, dome sky
-  high,       // a desktop GPU at 60 fps: 256² x 4 cascades, 6 px cells shaded per pixel
-  reference,  // every approximation off that the passes offer: 512² x 4, 2 px cells per pixel, per-pixel sky
+  high,       // a desktop GPU at 60 fps: 256² x 4 cascades, 6 px cells shaded per pixel, 4 sky taps
+  reference,  // every approximation off that the passes offer: 512² x 4, 2 px cells per pixel, 16 sky taps,
+              // per-pixel sky
 };
 
 // Pictures under kMinimumGridRows x the preset's cell (the scene's height) get finer cells, down to 2 px.
@@ -30,6 +31,7 @@ struct QualitySettings {
   uint32_t cascades;
   double grid_cell_px;
   std::string ocean_shading;  // "vertex" | "pixel"
+  uint32_t sky_taps;          // the reflected sky's lookups per pixel (ocean_sky_tap)
   std::string sky_shading;    // "automatic" | "dome" | "per-pixel"
 };
 
