@@ -20,6 +20,12 @@ double centre_radiance(int row, int band, int piece, double x) {
   return glsl::solar_cubic(glsl::vec4(c[0], c[1], c[2], c[3]), x);
 }
 
+double limb_darkening(int band, double gamma) {
+  const std::array<double, 6> c = solar_limb_coefficients(band);
+  return glsl::solar_limb_darkening(glsl::vec3(c[0], c[1], c[2]), glsl::vec3(c[3], c[4], c[5]),
+                                    glsl::solar_disc_mu(gamma, kSolarRadius));
+}
+
 }  // namespace
 
 std::array<double, 6> solar_limb_coefficients(int band) {
@@ -27,14 +33,6 @@ std::array<double, 6> solar_limb_coefficients(int band) {
   const double* c = dataset::tables().sun_ld_spec.values.data() + band * kLimbCoefficients;
   return {c[0], c[1], c[2], c[3], c[4], c[5]};
 }
-
-namespace {
-double limb_darkening(int band, double gamma) {
-  const std::array<double, 6> c = solar_limb_coefficients(band);
-  return glsl::solar_limb_darkening(glsl::vec3(c[0], c[1], c[2]), glsl::vec3(c[3], c[4], c[5]),
-                                    glsl::solar_disc_mu(gamma, kSolarRadius));
-}
-}  // namespace
 
 double solar_radiance(double turbidity, int band, double view_elevation, double gamma) {
   require_range("turbidity", turbidity, 1.0, 10.0);
