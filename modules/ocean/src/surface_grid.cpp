@@ -29,8 +29,21 @@ double screen_v_at_altitude(const CameraGpu& camera, double u, double altitude) 
   return 0.5 * (top + bottom);
 }
 
+namespace {
+// How far below the screen's bottom edge (in v) the grid must reach so that a crest crest_m high there still has
+// grid under it: the crest rises by atan(crest / distance) over the level sea seen at the edge, at most a quarter
+// of the screen (an eye looking steeply down sees the crests from above: they rise little on the screen).
+double crest_margin_v(const CameraGpu& camera, std::uint32_t height, double crest_m, double eye_height_m) {
+  const double depression = -ray_altitude(camera, 0.5, 1.0);
+  if (!(crest_m > 0.0) || !(depression > 0.0)) return 0.0;
+  const double distance = eye_height_m / std::tan(depression);
+  const double rise_px = std::atan(crest_m / distance) / camera.position.w;
+  return std::min(rise_px / height, 0.25);
+}
+}  // namespace
+
 GridLayout grid_layout(const CameraGpu& camera, std::uint32_t width, std::uint32_t height, double cell_px,
-                       double sea_horizon) {
+                       double sea_horizon, double crest_m, double eye_height_m) {
   GridLayout grid;
   grid.du = cell_px / width;
   grid.dv = cell_px / height;
@@ -40,7 +53,7 @@ GridLayout grid_layout(const CameraGpu& camera, std::uint32_t width, std::uint32
   // The horizon curve's highest point: its extremes sit at the centre or the edges (no roll), sample a few more.
   double v_top = std::numeric_limits<double>::infinity();
   for (int i = 0; i <= 8; ++i) v_top = std::min(v_top, screen_v_at_altitude(camera, grid.u0 + i * (1 + 2 * grid.du) / 8, sea_horizon));
-  const double v_bottom = 1 + grid.dv;
+  const double v_bottom = 1 + grid.dv + crest_margin_v(camera, height, crest_m, eye_height_m);
   if (!(v_top < v_bottom)) return grid;  // sea entirely below the screen (or NaN camera): draw nothing
   grid.v0 = std::max(v_top - grid.dv, -grid.dv);
   grid.columns = columns;

@@ -1,6 +1,7 @@
 #pragma once
-// The projected grid's extent on the screen (CPU): from one cell above the sea horizon's highest point down to one
-// cell below the screen, one cell beyond each side, so displaced edges never open a gap.
+// The projected grid's extent on the screen (CPU): from one cell above the sea horizon's highest point down below
+// the screen by one cell and the most a crest can rise there, one cell beyond each side, so displaced edges never
+// open a gap.
 #include <cstdint>
 
 #include "morgana/engine/camera.hpp"
@@ -17,7 +18,8 @@ struct GridLayout {
 // +inf when the whole column is above / below it.
 double screen_v_at_altitude(const CameraGpu& camera, double u, double altitude);
 
+// crest_m: the most the waves raise the sea above its mean (m, >= 0), eye_height_m: the eye's above it (m, > 0).
 GridLayout grid_layout(const CameraGpu& camera, std::uint32_t width, std::uint32_t height, double cell_px,
-                       double sea_horizon);
+                       double sea_horizon, double crest_m = 0.0, double eye_height_m = 1.0);
 
 }  // namespace morgana::ocean::detail

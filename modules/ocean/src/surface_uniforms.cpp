@@ -35,6 +35,7 @@ void validate_frame(const SurfaceFrame& f, const atmosphere::RefractionTable& ta
   require_range("choppiness", f.choppiness, 0, 4);
   require_range("grid cell (px)", f.grid_cell_px, 2, 64);
   require_range("sky taps", f.sky_taps, 1, 16);
+  require_range("wave height (m)", f.wave_height_m, 0, 100);
   if (f.haze_turbidity != 0.0) require_range("haze turbidity (0: none)", f.haze_turbidity, 1, 10);
   require_range("pre-exposure", f.pre_exposure, 1e-12, 1);
   require_range("sun direction (length)", glm::length(f.sun_direction), 0.999, 1.001);
@@ -67,7 +68,9 @@ SurfaceSetup surface_setup(const OceanWavesOutputs& waves, const atmosphere::Ref
   require_range("camera width (px)", double(width), 2, 16384);
   const std::size_t row = band_row(table);
   const double sea_horizon = table.sea_horizon[row];
-  const detail::GridLayout grid = grid_layout(camera, width, height, frame.grid_cell_px, sea_horizon);
+  // The highest crests of a sea of significant height Hs stand up to about Hs above the mean (a typical one Hs/2).
+  const detail::GridLayout grid = grid_layout(camera, width, height, frame.grid_cell_px, sea_horizon,
+                                              frame.wave_height_m, table.settings.observer_height_m);
   const std::uint32_t max_rows = std::uint32_t(std::ceil((1 + 2 * grid.dv) / grid.dv)) + 2;
 
   SurfaceSetup setup;

@@ -237,6 +237,7 @@ SceneImages build_scene(graph::Graph& g, Executor& executor, FrameModules& m, co
     surface.grid_cell_px = scene.ocean.grid_cell_px;
     surface.per_pixel_shading = scene.ocean.shading == "pixel";
     surface.sky_taps = scene.ocean.sky_taps;
+    surface.wave_height_m = 2.0 * prepared.lowest_eye_height_m;  // Hs
     surface.depth_holds_host_geometry = images.host_geometry;
     double resolved_mss = 0.0;
     for (const ocean::SlopeVariance& cascade : waves.resolved_slope_variance) resolved_mss += cascade.total();

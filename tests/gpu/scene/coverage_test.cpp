@@ -192,6 +192,32 @@ TEST_F(ViewCoverage, EveryPixelBelowTheSeaHorizonIsSeaAtEveryViewAndPreset) {
             << "against reference " << worst_row_error << " over " << compared << " comparisons\n";
 }
 
+// Looking level from 5 m through a 40 deg field (Fig. 4.2's view), the bottom rows see the sea ~14 m away, where a
+// crest rises over the level sea by several pixels: the displaced grid must reach below the screen by that much, or
+// the underlay (the undisplaced sea drawn at the far depth behind it) shows through in flat triangles.
+TEST_F(ViewCoverage, ANearLevelViewsBottomRowsAreTheDisplacedSea) {
+  Scene s = morgana::scene::builtin_scene("default");
+  s.quality = "high";
+  s.width = 320;
+  s.height = 180;
+  s.sun.elevation_deg = 1.0;
+  s.sky.turbidity = 2.0;
+  s.camera = {.height_m = 5.0, .yaw_deg = 270.0, .pitch_deg = 0.0, .fov_deg = 40.0};
+  Renderer renderer(ctx);
+  renderer.set_scene(s);
+  const morgana::scene::OfflineScene frame = morgana::scene::render_offline_scene(ctx, renderer);
+  int sea = 0, underlay = 0;
+  for (uint32_t y = s.height * 3 / 4; y < s.height; ++y)
+    for (uint32_t x = 0; x < s.width; ++x) {
+      const size_t i = size_t(y) * s.width + x;
+      sea += frame.sea[i] == 1.0f;
+      underlay += frame.sea[i] == 1.0f && !(frame.view_distance_m[i] < 1000.0f);  // the sea is 10-30 m away there
+    }
+  std::cout << "bottom quarter: " << sea << " sea pixels, " << underlay << " of them the underlay\n";
+  EXPECT_EQ(sea, int(s.width * (s.height - s.height * 3 / 4)));
+  EXPECT_EQ(underlay, 0);
+}
+
 TEST_F(ViewCoverage, AnEyeAmongTheCrestsIsRefusedNamingTheWaveHeight) {
   Renderer renderer(ctx);
   Scene s = morgana::scene::builtin_scene("storm");

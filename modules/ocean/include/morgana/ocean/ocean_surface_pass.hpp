@@ -51,6 +51,8 @@ struct SurfaceFrame {
   double foam_jacobian = 0.3;
   double choppiness = 1.0;         // the waves' lambda (OceanWavesSettings), for the Jacobian's spread, [0, 4]
   double grid_cell_px = 8.0;       // quality: grid cell size in pixels, [2, 64] (8 px: ~18k triangles at 720p)
+  // The sea's significant wave height (m, >= 0): the grid reaches below the screen by what a crest can rise there.
+  double wave_height_m = 0.0;
   // Quality: shade every pixel (the per-pixel normal resolves waves down to the pixel) or every grid vertex (waves
   // between the pixel and the cell go into the BRDF variance; ~25x cheaper at 6 px cells: the lavapipe setting).
   bool per_pixel_shading = false;
