@@ -64,12 +64,13 @@ Pipeline create_graphics_pipeline(Context& ctx, const GraphicsPipelineInfo& gi) 
   VkShaderModule vs = create_module(ctx, gi.vertex);
   VkShaderModule fs = create_module(ctx, gi.fragment);
   std::vector<VkSpecializationMapEntry> constants;
-  for (uint32_t i = 0; i < gi.fragment_constants.size(); ++i)
+  for (uint32_t i = 0; i < gi.constants.size(); ++i)
     constants.push_back({i, uint32_t(i * sizeof(uint32_t)), sizeof(uint32_t)});
-  const VkSpecializationInfo specialization{uint32_t(constants.size()), constants.data(),
-                                            gi.fragment_constants.size_bytes(), gi.fragment_constants.data()};
+  const VkSpecializationInfo specialization{uint32_t(constants.size()), constants.data(), gi.constants.size_bytes(),
+                                            gi.constants.data()};
   VkPipelineShaderStageCreateInfo stages[2] = {
-      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs, "main", nullptr},
+      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs, "main",
+       constants.empty() ? nullptr : &specialization},
       {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs, "main",
        constants.empty() ? nullptr : &specialization}};
   VkPipelineVertexInputStateCreateInfo vertex_input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};

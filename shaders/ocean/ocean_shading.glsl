@@ -8,11 +8,7 @@
 // Include after common/* and ocean/ocean_surface_layout.glsl.
 
 const int sun_taps = 4;  // rows of the sun's image per pixel (only where the slope lobe reaches the image)
-#ifdef OCEAN_VERTEX_LIGHTING
-const int sky_taps = 1;  // the mirror direction of the resolved normal (ocean_sky_tap)
-#else
 layout(constant_id = 0) const int sky_taps = 4;  // SurfaceFrame::sky_taps, the pipeline's specialization constant
-#endif
 // Whether the slope lobe reaches the sun's image: the facet slope is differenced over sun_lobe_step (rad) of sun
 // altitude and scaled to half the image's altitude span, i.e. by 0.5 / sun_lobe_step (written out: the float
 // quotient would round differently).
@@ -78,8 +74,8 @@ vec4 ocean_shade(vec2 sea_offset, vec3 view_in, vec2 geometry, vec2 sea_dx, vec2
 
   // Sky (eqs. 3.15-3.17): the reflected ray leaves the sea `bending` below the apparent altitude it reaches the
   // observer's height at (the view ray's path mirrored), so the sky is read at its elevation plus the bending.
-  // Per pixel the sky is read across the slope lobe (ocean_sky_tap, sky_taps lookups); per vertex in the mirror
-  // direction alone. No facet facing the eye within 3 sigma (a resolved facet turned away): the horizon.
+  // The sky is read across the slope lobe (ocean_sky_tap, sky_taps lookups per shading point). No facet facing the
+  // eye within 3 sigma (a resolved facet turned away): the horizon.
   // The bending turns each reflected ray up in its vertical plane: (cos e, sin e) -> (cos(e + b), sin(e + b)).
   float bending = geometry.x, cos_bending = cos(bending), sin_bending = sin(bending);
   mat3 to_world = transpose(to_tangent);

@@ -31,17 +31,15 @@ OceanSurfacePass::OceanSurfacePass(Context& ctx) : ctx_(ctx) {
 }
 
 void OceanSurfacePass::prepare(bool per_pixel_shading, std::uint32_t sky_taps) {
-  const std::uint32_t taps = per_pixel_shading ? sky_taps : 1;
-  pipeline(per_pixel_shading, false, taps);
-  pipeline(true, false, taps);  // the underlay's
+  pipeline(per_pixel_shading, false, sky_taps);
+  pipeline(true, false, sky_taps);  // the underlay's
 }
 
 // Each shading's pipeline is made when first asked for: a sea shaded per pixel never compiles the per-vertex one,
-// a frame without the foam AOV never the ones with its attachment. The per-pixel fragment shader takes the sky
-// taps as its specialization constant 0 (a loop bound lavapipe unrolls; a uniform one would be re-optimised at
-// every draw).
+// a frame without the foam AOV never the ones with its attachment. The shading stage takes the sky taps as its
+// specialization constant 0 (a loop bound lavapipe unrolls; a uniform one would be re-optimised at every draw).
 const Pipeline& OceanSurfacePass::pipeline(bool per_pixel_shading, bool foam_aov, std::uint32_t sky_taps) {
-  Pipeline& pipeline = pipelines_[{per_pixel_shading, foam_aov, per_pixel_shading ? sky_taps : 1}];
+  Pipeline& pipeline = pipelines_[{per_pixel_shading, foam_aov, sky_taps}];
   if (pipeline.pipeline != VK_NULL_HANDLE) return pipeline;
   GraphicsPipelineInfo info;
   info.vertex = per_pixel_shading ? spirv(morgana_spirv_ocean_surface_vert) : spirv(morgana_spirv_ocean_surface_gouraud_vert);
@@ -52,7 +50,7 @@ const Pipeline& OceanSurfacePass::pipeline(bool per_pixel_shading, bool foam_aov
   info.depth_format = kSurfaceDepthFormat;
   if (foam_aov) info.aov_format = kFoamFormat;
   const std::uint32_t constants[] = {sky_taps};
-  if (per_pixel_shading) info.fragment_constants = constants;
+  info.constants = constants;
   pipeline = create_graphics_pipeline(ctx_, info);
   return pipeline;
 }
@@ -139,7 +137,7 @@ SurfaceOutputs OceanSurfacePass::add(graph::Graph& g, Executor& executor, const 
       [this, u, underlay = setup.underlay, underlay_vertices = setup.underlay_vertices, indices, field, sky_texture,
        sky_sampler, refraction_table, hdr_target, depth, foam, index_count,
        pipeline = &pipeline(frame.per_pixel_shading, foam.valid(), frame.sky_taps),
-       underlay_pipeline = &pipeline(true, foam.valid(), frame.per_pixel_shading ? frame.sky_taps : 1),
+       underlay_pipeline = &pipeline(true, foam.valid(), frame.sky_taps),
        reversed = frame.reversed_z, load = frame.depth_holds_host_geometry](const PassContext& pc) {
         const VkCommandBuffer cmd = recording(pc).cmd;
         const ImageRef& depth_image = image(pc, depth);

@@ -120,8 +120,8 @@ const std::vector<SceneField>& scene_schema() {
            "(~25x cheaper); preset: the quality preset's.",
            {"preset", "vertex", "pixel"}),
       preset_number(integer("ocean.sky_taps", member<&Scene::ocean, &Ocean::sky_taps>, 1, 16,
-                            "Sky lookups per pixel across the waves' slope lobe (1: the mirror direction alone; per "
-                            "vertex shading always reads 1); 0: the quality preset's.")),
+                            "Sky lookups per shading point across the waves' slope lobe (1: the mirror direction "
+                            "alone); 0: the quality preset's.")),
 
       number("camera.height_m", member<&Scene::camera, &Camera::height_m>, 0.5, 2000.0, "m",
              "Eye above mean sea level; also the observer height of the refraction table."),

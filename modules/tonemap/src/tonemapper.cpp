@@ -76,7 +76,7 @@ const Pipeline& Tonemapper::display_pipeline(VkFormat format, Operator op, Outpu
   info.fragment = spirv(morgana_spirv_tonemap_display_frag);
   // tonemap_display.frag's constant_ids: operator, upscale, shader encodes, dither, output, glare.
   const uint32_t constants[] = {uint32_t(op), upscale, !hardware_encodes_srgb(format), dither, uint32_t(output), glare};
-  info.fragment_constants = constants;
+  info.constants = constants;
   info.bindings = kDisplayBindings;
   info.push_constant_bytes = sizeof(gpu::DisplayPush);
   info.color_format = format;

@@ -36,9 +36,9 @@ MORGANA_API Pipeline create_compute_pipeline(Context& ctx, std::span<const uint3
 struct GraphicsPipelineInfo {
   std::span<const uint32_t> vertex;
   std::span<const uint32_t> fragment;
-  // The fragment shader's specialization constants: constant_id i takes fragment_constants[i] (a 32-bit int,
-  // uint or bool), so one SPIR-V blob serves the variants that a driver compiles apart.
-  std::span<const uint32_t> fragment_constants;
+  // The shaders' specialization constants: constant_id i of either stage takes constants[i] (a 32-bit int, uint
+  // or bool; a stage without that id ignores it), so one SPIR-V blob serves the variants a driver compiles apart.
+  std::span<const uint32_t> constants;
   std::span<const VkDescriptorType> bindings;
   uint32_t push_constant_bytes = 0;
   VkFormat color_format = VK_FORMAT_R16G16B16A16_SFLOAT;

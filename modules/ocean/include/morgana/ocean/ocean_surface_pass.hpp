@@ -56,7 +56,7 @@ struct SurfaceFrame {
   // Quality: shade every pixel (the per-pixel normal resolves waves down to the pixel) or every grid vertex (waves
   // between the pixel and the cell go into the BRDF variance; ~25x cheaper at 6 px cells: the lavapipe setting).
   bool per_pixel_shading = false;
-  // Per-pixel shading's sky lookups across the slope lobe (ocean_sky_tap), [1, 16]; 1: the mirror direction alone.
+  // The shading's sky lookups across the slope lobe (ocean_sky_tap), [1, 16]; 1: the mirror direction alone.
   std::uint32_t sky_taps = 1;
   // The depth buffer's convention (Camera::depth_projection, Camera::reversed_z), and whether it already holds the
   // host's opaque geometry (loaded and tested against; else cleared to the far value).

@@ -16,7 +16,7 @@ class Context;
 namespace morgana::scene {
 
 enum class Quality {
-  low,        // CPU rasterisers, CI: 128² x 2 cascades, 10 px cells shaded per vertex, dome sky
+  low,        // CPU rasterisers, CI: 128² x 2 cascades, 10 px cells shaded per vertex, 4 sky taps, dome sky
   high,       // a desktop GPU at 60 fps: 256² x 4 cascades, 6 px cells shaded per pixel, 4 sky taps
   reference,  // every approximation off that the passes offer: 512² x 4, 2 px cells per pixel, 16 sky taps,
               // per-pixel sky
@@ -31,7 +31,7 @@ struct QualitySettings {
   uint32_t cascades;
   double grid_cell_px;
   std::string ocean_shading;  // "vertex" | "pixel"
-  uint32_t sky_taps;          // the reflected sky's lookups per pixel (ocean_sky_tap)
+  uint32_t sky_taps;          // the reflected sky's lookups per shading point (ocean_sky_tap)
   std::string sky_shading;    // "automatic" | "dome" | "per-pixel"
 };
 

@@ -47,7 +47,7 @@ struct Ocean {
   uint64_t seed = 1;
   double grid_cell_px = 0.0;         // projected-grid cell size in pixels
   std::string shading = "preset";    // preset | vertex | pixel
-  uint32_t sky_taps = 0;             // per-pixel shading's sky lookups across the slope lobe (1: the mirror ray)
+  uint32_t sky_taps = 0;             // the shading's sky lookups across the slope lobe (1: the mirror ray)
 };
 
 struct Camera {
