@@ -16,11 +16,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846, kDegree = kPi / 180.0;
 
-glm::dvec3 limb_at(const std::array<glm::dvec3, 6>& c, double mu) {
-  glm::dvec3 sum(0.0);
-  for (int i = 5; i >= 0; --i) sum = sum * mu + c[i];
-  return sum;
-}
+glm::dvec3 limb_at(std::array<glm::dvec3, 6> c, double mu) { return glsl::ocean_limb_darkening(c.data(), mu); }
 
 // RGB(mu) / RGB(centre) of the model's spectral disc (solar_spectrum at the angle from the centre where mu is
 // reached) equals the channel polynomial: the conversion is linear. Blue at the lowest sun is out of gamut (its
