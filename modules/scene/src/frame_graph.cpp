@@ -215,8 +215,9 @@ SceneImages build_scene(graph::Graph& g, Executor& executor, FrameModules& m, co
   m.sky_texture.bind(executor);
   report.rebuilt_sky_texture = m.sky_texture.rewritten();
   const double pre_exposure = prepared.pre_exposure;
+  // The sea's pass (its grid and the underlay) writes every pixel below the sea horizon: no sky is drawn there.
   const sun::SunFrame sun_frame{camera.gpu(), sun_true.elevation, sun_true.azimuth, scene.sky.turbidity,
-                                sky_shading(scene.sky.shading), pre_exposure, camera.reversed_z};
+                                sky_shading(scene.sky.shading), pre_exposure, camera.reversed_z, scene.ocean.enabled};
   images.hdr = m.sun.add(g, table_image, sky_texture, m.sky.sampler(), images.hdr, sun_frame,
                          images.host_geometry ? images.depth : graph::ImageHandle{});
 

@@ -107,6 +107,13 @@ ApparentBox SunPass::apparent_extent(const SunFrame& frame) const {
 
 bool SunPass::visible(const SunFrame& frame) const { return !apparent_extent(frame).empty; }
 
+PixelRect SunPass::sky_rect(const SunFrame& frame, std::uint32_t width, std::uint32_t height) const {
+  if (!table_) throw Error("SunPass: set_table() first");
+  if (!frame.sea_covers_below_horizon) return {0, 0, width, height};
+  const double sea_horizon = table_->sea_horizon[green_band(table_->bands_nm)];
+  return pixels_at_or_above(frame.camera, width, height, sea_horizon - 2.0 * double(frame.camera.position.w));
+}
+
 double SunPass::sky_sun_elevation(double true_elevation) const {
   if (!table_) throw Error("SunPass: set_table() first");
   return apparent_disc_centre_elevation(*table_, true_elevation);
@@ -145,6 +152,8 @@ graph::ImageHandle SunPass::add(graph::Graph& graph, graph::ImageHandle refracti
       frame.camera, {float(frame.sun_elevation), float(frame.sun_azimuth), float(sky::kSolarRadius)},
       float(frame.pre_exposure), glm::vec4(0.0f)};
   const SunTableStd430 block = disc.empty() ? SunTableStd430{} : table_block(*table_, bands_);
+  const graph::ImageDesc target_desc = graph.image_desc(hdr_target);
+  const PixelRect drawn = sky_rect(frame, target_desc.width, target_desc.height);
   const bool depth_tested = host_depth.valid();
   const Pipelines* drawn_with = &pipelines(depth_tested);
   graph.add_pass(
@@ -159,7 +168,7 @@ graph::ImageHandle SunPass::add(graph::Graph& graph, graph::ImageHandle refracti
         hdr_target = b.write(hdr_target, graph::Use::ColorAttachment);
       },
       [this, per_pixel, pixel_push, dome_push, dome_vertices, sky_texture, sky_sampler, disc, disc_push, block,
-       refraction_table, target = hdr_target, host_depth, drawn_with,
+       refraction_table, target = hdr_target, host_depth, drawn_with, drawn,
        reversed = frame.reversed_z](const graph::PassContext& pc) {
         VkCommandBuffer cmd = recording(pc).cmd;
         const ImageRef& img = image(pc, target);
@@ -174,6 +183,12 @@ graph::ImageHandle SunPass::add(graph::Graph& graph, graph::ImageHandle refracti
         } else {
           begin_rendering(cmd, img, nullptr);  // every pixel is written
         }
+        if (drawn.empty()) {  // the sea covers the view
+          vkCmdEndRendering(cmd);
+          return;
+        }
+        const VkRect2D scissor{{int32_t(drawn.x), int32_t(drawn.y)}, {drawn.width, drawn.height}};
+        vkCmdSetScissor(cmd, 0, 1, &scissor);
         const Descriptor sky = Descriptor::sampled_image(image(pc, sky_texture).view, sky_sampler);
         if (per_pixel) {
           bind(cmd, drawn_with->sky, {sky}, &pixel_push, sizeof(pixel_push));

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "gpu_test.hpp"
@@ -81,6 +82,49 @@ TEST_F(SkyDome, MatchesPerPixelSampling) {
   }
 }
 
+
+// With a sea that covers everything below its horizon (the scene's ocean), the sky pass draws only the pixels at or
+// above 2 pixels below the sea horizon: the same values there, nothing below. The frame drawn before (looking up:
+// all sky) stays in the rows below, as lavapipe keeps an image's memory across the pass's UNDEFINED layout.
+TEST_F(SkyDome, LeavesThePixelsBelowTheSeaHorizonToTheSea) {
+  test::SunScene scene{"standard", 10.0, 1.0, 250.0, 0.0, 20.0, 96};
+  sun::SunPass pass(ctx);
+  pass.set_table(*test::scene_table(scene));
+  sun::OfflineRenderer renderer(ctx, scene.size, scene.size);
+  renderer.set_sky(sky::cook(scene.turbidity, 0.1, pass.sky_sun_elevation(glm::radians(scene.sun_elevation_deg))));
+  Camera camera = test::scene_camera(pass, scene);
+  for (const sun::SkyShading shading : {sun::SkyShading::dome, sun::SkyShading::per_pixel}) {
+    const auto render = [&](double pitch_deg, bool sea_covers) {
+      camera.pitch = glm::radians(pitch_deg);
+      sun::SunFrame frame = test::scene_frame(camera, scene);
+      frame.sky_shading = shading;
+      frame.sea_covers_below_horizon = sea_covers;
+      return std::make_pair(frame, renderer.render(pass, frame));
+    };
+    const sun::OfflineFrame whole = render(-3.0, false).second;
+    const sun::OfflineFrame before = render(40.0, false).second;
+    const auto [frame, covered] = render(-3.0, true);
+    const sun::PixelRect rect = pass.sky_rect(frame, scene.size, scene.size);
+    // Looking 3 degrees down through 20: the sea horizon (-0.1 degree) is a third of the way down, level.
+    EXPECT_EQ(rect.x, 0u);
+    EXPECT_EQ(rect.y, 0u);
+    EXPECT_EQ(rect.width, scene.size);
+    EXPECT_GT(rect.height, scene.size / 4);
+    EXPECT_LT(rect.height, scene.size / 2);
+    size_t kept = 0, drawn = 0;
+    for (uint32_t y = 0; y < scene.size; ++y)
+      for (uint32_t x = 0; x < scene.size; ++x) {
+        const size_t p = 4 * (size_t(y) * scene.size + x);
+        const bool inside = y < rect.y + rect.height;
+        const std::vector<float>& expected = inside ? whole.rgba : before.rgba;
+        for (int c = 0; c < 4; ++c) ASSERT_EQ(covered.rgba[p + c], expected[p + c]) << x << "," << y << " " << c;
+        (inside ? drawn : kept) += 1;
+        if (y + 3 < rect.height) EXPECT_EQ(whole.rgba[p + 3], 1.0f) << "sky above the sea horizon";
+      }
+    EXPECT_GT(kept, size_t(scene.size) * scene.size / 2);
+    EXPECT_GT(drawn, size_t(scene.size) * scene.size / 4);
+  }
+}
 
 TEST_F(SkyDome, NonFiniteCameraOrSunIsAnInputError) {
   test::SunScene scene;

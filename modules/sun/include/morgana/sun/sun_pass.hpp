@@ -7,6 +7,8 @@
 //         ocean's) with the horizon's sky as a defined colour. Views whose dome has more than kDomeMaxCells cells
 //         (wide angles) take one bilinear sample per pixel instead: on lavapipe a dome cell costs ~1 us and a
 //         texture sample per pixel ~9 ms at 1280x720 (`morgana bench sun --sky dome|per-pixel`).
+//         With a sea that covers everything below its horizon (SunFrame::sea_covers_below_horizon), only the
+//         rectangle of pixels at or above it (sky_rect) is drawn.
 //   disc  only inside the screen rectangle bounding the sun's apparent images: per band the refraction-table
 //         lookup -> true direction -> inside the disc? -> Hosek-Wilkie 2013 solar radiance x limb darkening x
 //         Beer-Lambert extinction along the bent ray (sun_bands.hpp) -> CIE weights to linear sRGB, added to the
@@ -24,6 +26,7 @@
 #include "morgana/engine/resources.hpp"
 #include "morgana/sun/sun_bands.hpp"
 #include "morgana/sun/sun_extent.hpp"
+#include "morgana/sun/view_extent.hpp"
 
 namespace morgana {
 class Context;
@@ -44,6 +47,9 @@ struct SunFrame {
   SkyShading sky_shading = SkyShading::automatic;
   double pre_exposure = 1.0;     // every radiance written is multiplied by it (Renderer::pre_exposure), (0, 1]
   bool reversed_z = false;       // the host depth's convention (add()'s host_depth): far is 0
+  // A later pass (the sea) writes every pixel more than a pixel below the green band's sea horizon: the pass draws
+  // only the rectangle of pixels at or above 2 pixels below it (sky_rect), the rest is left as it was.
+  bool sea_covers_below_horizon = false;
 };
 
 class MORGANA_API SunPass : NonCopyable {
@@ -58,6 +64,9 @@ class MORGANA_API SunPass : NonCopyable {
   bool has_table() const { return table_ != nullptr; }
   const std::shared_ptr<const atmosphere::RefractionTable>& table() const { return table_; }
 
+  // The pixels the sky pass draws: all of a width x height target, or with frame.sea_covers_below_horizon the
+  // rectangle of those whose ray is at or above 2 pixels below the sea horizon (empty: the sea fills the view).
+  PixelRect sky_rect(const SunFrame& frame, std::uint32_t width, std::uint32_t height) const;
   // Whether any band images any part of the sun's disc (false: below the sea horizon in every band).
   bool visible(const SunFrame& frame) const;
   // The bounding box of the sun's apparent images (the sun pass's work area; the ocean's glitter can use it).
