@@ -248,19 +248,26 @@ vec3 ocean_row_limb_darkening(vec3 limb[6], IN(vec2) slope0, IN(vec2) slope_rate
   real theta_lo = asin(clamp(min(peak - reach, nearest), -1.0, 1.0));
   real theta_hi = asin(clamp(max(peak + reach, nearest), -1.0, 1.0));
   real theta_mid = 0.5 * (theta_hi + theta_lo), theta_half = 0.5 * (theta_hi - theta_lo);
+  real sin_mid = sin(theta_mid), cos_mid = cos(theta_mid);
+  real nearest_offset = nearest - peak;  // from the peak, in half-widths
   vec3 sum = vec3(0.0);
   real total = 0.0;
-  for (int j = 0; j < 6; ++j) {  // Gauss-Legendre: the nodes +-0.932470, +-0.661209, +-0.238619 and their weights
-    int pair = j / 2;
-    real node = (pair == 0 ? 0.9324695142031521 : pair == 1 ? 0.6612093864662645 : 0.2386191860831969)
-              * (j % 2 == 0 ? -1.0 : 1.0);
+  // Gauss-Legendre: the nodes +-0.932470, +-0.661209, +-0.238619 and their weights. A pair of nodes mid +- t
+  // shares sin t and cos t (angle addition): 3 sine-cosine pairs instead of 6.
+  for (int pair = 0; pair < 3; ++pair) {
+    real node = pair == 0 ? 0.9324695142031521 : pair == 1 ? 0.6612093864662645 : 0.2386191860831969;
     real node_weight = pair == 0 ? 0.1713244923791704 : pair == 1 ? 0.3607615730481386 : 0.4679139345726910;
-    real theta = theta_mid + theta_half * node;
-    real offset = sin(theta) - peak, nearest_offset = nearest - peak;  // from the peak, in half-widths
-    real w = node_weight * cos(theta)
-           * exp(-0.5 * A * half_width * half_width * (offset * offset - nearest_offset * nearest_offset));
-    sum += w * ocean_limb_darkening(limb, chord * cos(theta));
-    total += w;
+    real cos_t = cos(theta_half * node), sin_t = sin(theta_half * node);
+    for (int side = 0; side < 2; ++side) {
+      real sign = side == 0 ? -1.0 : 1.0;
+      real sin_theta = sin_mid * cos_t + sign * cos_mid * sin_t;
+      real cos_theta = max(cos_mid * cos_t - sign * sin_mid * sin_t, 0.0);
+      real offset = sin_theta - peak;
+      real w = node_weight * cos_theta
+             * exp(-0.5 * A * half_width * half_width * (offset * offset - nearest_offset * nearest_offset));
+      sum += w * ocean_limb_darkening(limb, chord * cos_theta);
+      total += w;
+    }
   }
   return total > 0.0 ? sum / total : ocean_limb_darkening(limb, chord * sqrt(1.0 - nearest * nearest));
 }

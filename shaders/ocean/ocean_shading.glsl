@@ -14,9 +14,11 @@ layout(constant_id = 0) const int sky_taps = 4;  // SurfaceFrame::sky_taps, the 
 // quotient would round differently).
 const float sun_lobe_step = 1e-3;
 const float sun_lobe_half_span_per_step = 500.0;  // 0.5 / sun_lobe_step
-// Squared Mahalanobis distance past which the slope Gaussian exp(-m/2) is below e^-30 ~ 1e-13 of its peak: no
-// tap could add to the pixel.
-const float sun_lobe_cutoff = 60.0;
+// Squared Mahalanobis distance past which the slope Gaussian exp(-m/2) is below e^-20 ~ 2e-9 of its peak: the
+// glitter's peak is under 1e4 times the sky's radiance at any allowed view (sun over sky < 1e5 at a low sun, slope
+// density < 2e3 at the variance floor, over the disc's 6.8e-5 sr), so what is cut is < 2e-5 of the sky, far under a
+// display's code value. (Each unit of m costs glitter taps over a wider band of the sea.)
+const float sun_lobe_cutoff = 40.0;
 
 // Aerial perspective (common/aerial_perspective.glsl) over the straight ray from the eye down to the sea point
 // `distance` away in the horizontal direction `horizontal`: the air dims the sea and adds the light it scatters,
