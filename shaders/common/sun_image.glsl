@@ -42,14 +42,44 @@ real sun_angular_distance(real altitude_a, real azimuth_a, real altitude_b, real
   return 2.0 * asin(sqrt(clamp(h, 0.0, 1.0)));
 }
 
+// A band stands for the wavelengths of its hat, from its lower to its upper neighbour in the spectrum (sun_bands.cpp's
+// linear weights), over which a ray's true altitude moves with the dispersion: by half the difference of the
+// neighbours' true altitudes either side of the band's own (the one neighbour's difference at the spectrum's
+// ends). Samples `lower`, `ray`, `upper` of one ray in the neighbouring bands; a neighbour whose ray did not escape
+// (or a missing one: pass a sea sample) does not count. Without it each band's image would end in a hard edge and
+// a disc whose bands image apart (the green flash's nested lenses) would show one ring per band instead of the
+// blend of the wavelengths the bands stand for.
+real sun_band_spread(IN(vec4) lower, IN(vec4) ray, IN(vec4) upper) {
+  bool has_lower = lower.y == REFRACTION_ESCAPED, has_upper = upper.y == REFRACTION_ESCAPED;
+  if (has_lower && has_upper) return 0.5 * abs(upper.x - lower.x);
+  if (has_lower) return abs(ray.x - lower.x);
+  if (has_upper) return abs(upper.x - ray.x);
+  return 0.0;
+}
+
+// The integral from -inf to t of the cumulative triangular distribution of half-width s >= 0 about 0 (the hat's
+// weights over an edge's positions); t itself past s, max(t, 0) for s = 0.
+real sun_edge_integral(real t, real s) {
+  if (t >= s) return t;
+  if (t <= -s) return 0.0;
+  if (t <= 0.0) return (t + s) * (t + s) * (t + s) / (6.0 * s * s);
+  return s / 6.0 + t - (s * s * s - (s - t) * (s - t) * (s - t)) / (6.0 * s * s);
+}
+
 // Linear sRGB radiance that band `band` adds for a ray whose table sample is `ray` (true altitude, status, air
 // mass, minimum height) seen at azimuth `view_azimuth`.
-// Only escaped rays can see the sun: sea and trapped rays give nothing. The disc edge is anti-aliased over one
-// pixel (`pixel_angle`, rad, > 0) of true angle.
-vec3 sun_band_radiance(IN(SunBandGpu) band, IN(vec4) ray, real view_azimuth, IN(SunDisc) sun, real pixel_angle) {
+// Only escaped rays can see the sun: sea and trapped rays give nothing. The disc's edge is covered as a box pixel
+// (`pixel_angle`, rad, > 0) of true angle covers a straight edge whose position the band's wavelengths spread
+// triangularly over +-spread (sun_band_spread) times the edge's slope in altitude: the box's mean of
+// the triangle's cumulative distribution; a plain ramp over the pixel where the spread is 0.
+vec3 sun_band_radiance(IN(SunBandGpu) band, IN(vec4) ray, real view_azimuth, IN(SunDisc) sun, real pixel_angle,
+                       real spread) {
   if (ray.y != REFRACTION_ESCAPED) return vec3(0.0);
   real gamma = sun_angular_distance(ray.x, view_azimuth, sun.true_altitude, sun.azimuth);
-  real coverage = clamp(0.5 + (sun.angular_radius - gamma) / pixel_angle, 0.0, 1.0);
+  real inside = sun.angular_radius - gamma;
+  real edge_spread = spread * min(abs(ray.x - sun.true_altitude) / max(gamma, 1e-9), 1.0);
+  real coverage = clamp((sun_edge_integral(inside + 0.5 * pixel_angle, edge_spread) -
+                         sun_edge_integral(inside - 0.5 * pixel_angle, edge_spread)) / pixel_angle, 0.0, 1.0);
   if (coverage <= 0.0) return vec3(0.0);
   real mu = solar_disc_mu(min(gamma, sun.angular_radius), sun.angular_radius);
   real limb = solar_limb_darkening(band.limb012, band.limb345, mu);
@@ -97,9 +127,15 @@ vec3 sun_image_radiance(vec3 direction, SunDisc sun, float pixel_angle) {
   float apparent = asin(clamp(direction.z, -1.0, 1.0));
   float azimuth = (direction.x == 0.0 && direction.y == 0.0) ? 0.0 : atan(direction.x, direction.y);
   vec3 rgb = vec3(0.0);
-  int bands = int(sun_table.band_count);
-  for (int i = 0; i < bands; ++i)
-    rgb += sun_band_radiance(sun_table.bands[i], sun_refraction_sample(i, apparent), azimuth, sun, pixel_angle);
+  int bands = int(sun_table.band_count);  // in increasing wavelength (sun_bands)
+  const vec4 none = vec4(0.0, REFRACTION_SEA, 0.0, 0.0);
+  vec4 lower = none, ray = sun_refraction_sample(0, apparent);
+  for (int i = 0; i < bands; ++i) {
+    vec4 upper = i + 1 < bands ? sun_refraction_sample(i + 1, apparent) : none;
+    rgb += sun_band_radiance(sun_table.bands[i], ray, azimuth, sun, pixel_angle, sun_band_spread(lower, ray, upper));
+    lower = ray;
+    ray = upper;
+  }
   // A lone band's colour (the green rim) lies outside the sRGB gamut (negative red): clip to it, so downstream
   // passes (logarithmic exposure metering) only ever see radiance >= 0.
   return max(rgb, vec3(0.0));

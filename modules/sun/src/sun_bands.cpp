@@ -116,6 +116,8 @@ std::vector<SunBand> sun_bands(const std::vector<double>& table_bands_nm, double
     }
     out.push_back(band);
   }
+  // In the spectrum's order: the sun pass reads each band's neighbours (sun_band_spread).
+  std::sort(out.begin(), out.end(), [](const SunBand& a, const SunBand& b) { return a.wavelength_nm < b.wavelength_nm; });
   return out;
 }
 

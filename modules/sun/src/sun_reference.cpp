@@ -17,11 +17,17 @@ glsl::vec4 ray_sample(const atmosphere::RefractionTable& table, std::size_t band
   return {s.true_altitude, static_cast<double>(static_cast<int>(s.status)), s.air_mass, s.minimum_height_m};
 }
 
-// The shader's per-pixel sum over bands from the bands' table samples at the pixel's altitude; the gamut clip.
+// The shader's per-pixel sum over bands (in increasing wavelength) from their table samples at the pixel's altitude;
+// the gamut clip.
 glm::dvec3 pixel_rgb(const std::vector<glsl::SunBandGpu>& bands, const std::vector<glsl::vec4>& rays, double azimuth,
                      const glsl::SunDisc& sun, double pixel_angle) {
+  const glsl::vec4 none(0.0, glsl::REFRACTION_SEA, 0.0, 0.0);
   glm::dvec3 rgb(0.0);
-  for (std::size_t b = 0; b < bands.size(); ++b) rgb += glsl::sun_band_radiance(bands[b], rays[b], azimuth, sun, pixel_angle);
+  for (std::size_t b = 0; b < bands.size(); ++b) {
+    const glsl::vec4& lower = b > 0 ? rays[b - 1] : none;
+    const glsl::vec4& upper = b + 1 < rays.size() ? rays[b + 1] : none;
+    rgb += glsl::sun_band_radiance(bands[b], rays[b], azimuth, sun, pixel_angle, glsl::sun_band_spread(lower, rays[b], upper));
+  }
   return glm::max(rgb, glm::dvec3(0.0));
 }
 

@@ -1,6 +1,7 @@
 // The sun's per-band model, extent and green flash on the CPU.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -10,6 +11,7 @@
 #include "morgana/sky/colour.hpp"
 #include "morgana/sky/solar.hpp"
 #include "morgana/sun/green_flash.hpp"
+#include "morgana/sun/sun_bands.hpp"
 #include "morgana/sun/sun_extent.hpp"
 #include "morgana/sun/sun_reference.hpp"
 
@@ -107,6 +109,63 @@ TEST(SunReference, OmegaHasTwoImagesInOneColumn) {
     inside = sees;
   }
   EXPECT_EQ(runs, 2);
+}
+
+// The disc is drawn from the 8 bands 40 nm apart that carry the colour (sun_bands); each stands for the wavelengths
+// of its hat (40 nm either side), which a real atmosphere refracts each by its own amount. Where the bands image
+// apart (the green-flash scene: the lens over an inferior mirage, one per band, the bluer larger) the picture must
+// blend as those wavelengths do: the reference spreads each band's light over its hat in 6 nm steps, each step
+// refracted by a 6 nm table (the band's emission and extinction kept, so only the refraction differs). Compared
+// over 160 x 160 samples of the images' box, the mean |RGB| difference relative to the mean.
+TEST(SunReference, TheBandsBlendLikeTheWavelengthsTheyStandFor) {
+  const auto& coarse = table("thesis-inferior");
+  atmosphere::TableSettings fine_settings = coarse.settings;
+  fine_settings.bands_nm.clear();
+  for (double nm = 360.0; nm <= 720.0; nm += 6.0) fine_settings.bands_nm.push_back(nm);
+  const atmosphere::RefractionTable fine =
+      atmosphere::build_refraction_table(atmosphere::builtin_profile("thesis-inferior"), fine_settings);
+  const auto coarse_bands = sun::sun_bands(coarse.bands_nm, 2.0);
+  std::vector<sun::SunBand> spread_bands;
+  for (const sun::SunBand& band : coarse_bands) {
+    const auto hat = [&](std::size_t row) { return std::max(0.0, 1.0 - std::abs(fine.bands_nm[row] - band.wavelength_nm) / 40.0); };
+    double hat_sum = 0.0;
+    for (std::size_t row = 0; row < fine.bands_nm.size(); ++row) hat_sum += hat(row);
+    for (std::size_t row = 0; row < fine.bands_nm.size(); ++row) {
+      if (hat(row) <= 0.0) continue;
+      sun::SunBand part = band;
+      part.table_row = row;
+      part.wavelength_nm = fine.bands_nm[row];
+      part.rgb_weight = band.rgb_weight * (hat(row) / hat_sum);
+      spread_bands.push_back(part);
+    }
+  }
+  std::stable_sort(spread_bands.begin(), spread_bands.end(),
+                   [](const sun::SunBand& a, const sun::SunBand& b) { return a.wavelength_nm < b.wavelength_nm; });
+  const double sun_elevation = -0.7253 * kDeg;
+  const sun::ApparentBox box = sun::apparent_box(fine, spread_bands, sun_elevation, 0.0, sky::kSolarRadius, 1e-5);
+  ASSERT_FALSE(box.empty);
+  constexpr int kSamples = 160;
+  const double pixel = (box.altitude_hi - box.altitude_lo) / kSamples;
+  double difference = 0.0, total = 0.0;
+  double sa[3] = {0, 0, 0}, sb[3] = {0, 0, 0};
+  for (int i = 0; i < kSamples; ++i)
+    for (int j = 0; j < kSamples; ++j) {
+      const double altitude = box.altitude_lo + (i + 0.5) * pixel;
+      const double azimuth = box.azimuth - box.azimuth_half_width + (j + 0.5) * 2.0 * box.azimuth_half_width / kSamples;
+      const glm::dvec3 a = sun::sun_image_rgb(coarse, coarse_bands, altitude, azimuth, sun_elevation, 0.0, pixel);
+      const glm::dvec3 b = sun::sun_image_rgb(fine, spread_bands, altitude, azimuth, sun_elevation, 0.0, pixel);
+      for (int c = 0; c < 3; ++c) difference += std::abs(a[c] - b[c]), total += b[c];
+      for (int c = 0; c < 3; ++c) sa[c] += a[c], sb[c] += b[c];
+    }
+  std::printf("light of the 8 bands over their wavelengths' (R, G, B): %.3f %.3f %.3f\n", sa[0] / sb[0], sa[1] / sb[1],
+              sa[2] / sb[2]);
+  ASSERT_GT(total, 0.0);
+  std::printf("8 bands against their wavelengths 6 nm apart: mean |RGB difference| %.4f of the mean\n",
+              difference / total);
+  // 0.134 (0.317 with hard band edges). What is left is mostly light the bands lose: a band whose own wavelength
+  // has set under the mirage's vanishing line (a hard edge in the table's status, not the disc's) still has the
+  // bluer side of its hat above it (here the 8 bands have 0.43 of the red, 0.88 of the green).
+  EXPECT_LT(difference / total, 0.2);
 }
 
 // Measured from the tables (docs/design.md §7.4): the green-only sliver.

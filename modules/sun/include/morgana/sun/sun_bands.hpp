@@ -31,7 +31,8 @@ struct MORGANA_API SunBand {
   double radiance(double air_mass, double mu) const;
 };
 
-// The bands of a table (wavelengths in nm, in table order) that carry weight, for a turbidity in [1, 10].
+// The bands of a table (wavelengths in nm, in table order) that carry weight, in increasing wavelength (each names
+// its table_row), for a turbidity in [1, 10].
 // Throws InputError for a bad turbidity or band list.
 MORGANA_API std::vector<SunBand> sun_bands(const std::vector<double>& table_bands_nm, double turbidity);
 
