@@ -324,6 +324,13 @@ RefractionTable build_refraction_table(const Profile& profile, const TableSettin
   return table;
 }
 
+std::size_t RefractionTable::nearest_band(double nm) const {
+  std::size_t best = 0;
+  for (std::size_t b = 1; b < bands_nm.size(); ++b)
+    if (std::abs(bands_nm[b] - nm) < std::abs(bands_nm[best] - nm)) best = b;
+  return best;
+}
+
 TableSample RefractionTable::lookup(std::size_t band, double apparent_altitude) const {
   return detail::lookup_row(axis, band, &sample(band, 0), apparent_altitude,
                             {observer_pressure_hpa, observer_temperature_c, bennett_scale[band], air_mass_scale[band],

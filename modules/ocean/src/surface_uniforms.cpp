@@ -19,13 +19,6 @@ constexpr double kEarthRadius_m = 6378120.0;  // docs/design.md §7.3
 // smallest glitter lobe (2 sigma ~ 0.5 degree) about the sun's own size.
 constexpr double kVarianceFloor = 2e-5;
 
-std::size_t band_row(const atmosphere::RefractionTable& table) {
-  std::size_t best = 0;
-  for (std::size_t b = 1; b < table.bands_nm.size(); ++b)
-    if (std::abs(table.bands_nm[b] - 549.0) < std::abs(table.bands_nm[best] - 549.0)) best = b;
-  return best;
-}
-
 void validate_frame(const SurfaceFrame& f, const atmosphere::RefractionTable& table) {
   require_range("sea colour (r)", f.sea_colour.r, 0, 1);
   require_range("sea colour (g)", f.sea_colour.g, 0, 1);
@@ -66,7 +59,7 @@ SurfaceSetup surface_setup(const OceanWavesOutputs& waves, const atmosphere::Ref
                                                          glm::length(glm::dvec3(camera.up))));
   require_range("camera height (px)", double(height), 2, 16384);
   require_range("camera width (px)", double(width), 2, 16384);
-  const std::size_t row = band_row(table);
+  const std::size_t row = table.green_band();
   const double sea_horizon = table.sea_horizon[row];
   // The highest crests of a sea of significant height Hs stand up to about Hs above the mean (a typical one Hs/2).
   const detail::GridLayout grid = grid_layout(camera, width, height, frame.grid_cell_px, sea_horizon,

@@ -8,13 +8,6 @@
 namespace morgana::sun {
 namespace {
 
-std::size_t nearest_band(const std::vector<double>& bands, double nm) {
-  std::size_t best = 0;
-  for (std::size_t b = 1; b < bands.size(); ++b)
-    if (std::abs(bands[b] - nm) < std::abs(bands[best] - nm)) best = b;
-  return best;
-}
-
 // The table interpolates linearly between same-status samples, so the lowest escaped true altitude is a sample's.
 BandLastLight last_light(const atmosphere::RefractionTable& table, std::size_t band) {
   BandLastLight out{table.bands_nm[band], INFINITY, 0.0};
@@ -35,7 +28,7 @@ GreenFlash measure_green_flash(const atmosphere::RefractionTable& table, double 
   require_range("descent_rate_deg_per_min", descent_rate_deg_per_min, 1e-6, 1.0);
   GreenFlash g;
   for (std::size_t b = 0; b < table.bands_nm.size(); ++b) g.bands.push_back(last_light(table, b));
-  const std::size_t red = nearest_band(table.bands_nm, 612.0), green = nearest_band(table.bands_nm, 549.0);
+  const std::size_t red = table.nearest_band(612.0), green = table.green_band();
   g.red_nm = table.bands_nm[red], g.green_nm = table.bands_nm[green];
   const double red_limit = g.bands[red].lowest_true_altitude, green_limit = g.bands[green].lowest_true_altitude;
   g.true_extent = std::max(0.0, red_limit - green_limit);

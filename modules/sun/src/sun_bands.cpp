@@ -121,11 +121,4 @@ std::vector<SunBand> sun_bands(const std::vector<double>& table_bands_nm, double
   return out;
 }
 
-std::size_t green_band(const std::vector<double>& table_bands_nm) {
-  std::size_t best = 0;
-  for (std::size_t b = 1; b < table_bands_nm.size(); ++b)
-    if (std::abs(table_bands_nm[b] - 549.0) < std::abs(table_bands_nm[best] - 549.0)) best = b;
-  return best;
-}
-
 }  // namespace morgana::sun

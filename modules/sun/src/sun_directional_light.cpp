@@ -11,7 +11,7 @@
 namespace morgana::sun {
 
 double apparent_disc_centre_elevation(const atmosphere::RefractionTable& table, double true_elevation) {
-  const std::size_t green = green_band(table.bands_nm);
+  const std::size_t green = table.green_band();
   const auto images = table.apparent_intervals_imaging(green, true_elevation, true_elevation);
   if (!images.empty()) return images.back()[1];
   const double horizon = table.sea_horizon[green];

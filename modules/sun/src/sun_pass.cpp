@@ -110,7 +110,7 @@ bool SunPass::visible(const SunFrame& frame) const { return !apparent_extent(fra
 PixelRect SunPass::sky_rect(const SunFrame& frame, std::uint32_t width, std::uint32_t height) const {
   if (!table_) throw Error("SunPass: set_table() first");
   if (!frame.sea_covers_below_horizon) return {0, 0, width, height};
-  const double sea_horizon = table_->sea_horizon[green_band(table_->bands_nm)];
+  const double sea_horizon = table_->sea_horizon[table_->green_band()];
   return pixels_at_or_above(frame.camera, width, height, sea_horizon - 2.0 * double(frame.camera.position.w));
 }
 
@@ -130,7 +130,7 @@ graph::ImageHandle SunPass::add(graph::Graph& graph, graph::ImageHandle refracti
     if (!std::isfinite(axis.x) || !std::isfinite(axis.y) || !std::isfinite(axis.z) || glm::length(glm::vec3(axis)) == 0.0f)
       throw InputError("camera: its forward, right and up axes must be finite and non-zero (Camera::gpu())");
   update_bands(frame.turbidity);
-  const double sea_horizon = table_->sea_horizon[green_band(table_->bands_nm)];
+  const double sea_horizon = table_->sea_horizon[table_->green_band()];
   const glm::vec2 towards_sun(std::sin(frame.sun_azimuth), std::cos(frame.sun_azimuth));
   const SkyPush pixel_push{frame.camera, towards_sun, float(std::sin(sea_horizon)), float(frame.pre_exposure)};
   const DomeGrid dome = visible_dome_grid(frame.camera, frame.sun_azimuth, frame.sun_elevation, sea_horizon,

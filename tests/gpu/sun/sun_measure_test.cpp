@@ -43,7 +43,7 @@ using SunMeasure = test::GpuTest;
 TEST_F(SunMeasure, FlatteningAtHorizonMatchesTable) {
   test::SunScene scene{"standard", 0.0, 0.0, 270.0, 0.2, 1.2, 128};
   const auto table = test::scene_table(scene);
-  const size_t green = sun::green_band(table->bands_nm);
+  const size_t green = table->green_band();
   const double lower_limb_apparent = 1e-6;  // the lower limb sits on the (apparent 0) horizon
   scene.sun_elevation_deg = glm::degrees(table->lookup(green, lower_limb_apparent).true_altitude + sky::kSolarRadius);
   const double predicted = atmosphere::flattening(*table, green, lower_limb_apparent, 2.0 * sky::kSolarRadius);

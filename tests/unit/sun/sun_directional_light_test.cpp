@@ -38,7 +38,7 @@ double relative(const glm::dvec3& a, const glm::dvec3& b) {
 TEST(SunDirectionalLight, RadianceIsTheSunPassDiscCentre) {
   const auto& table = standard_table();
   const auto bands = sun::sun_bands(table.bands_nm, 3.0);
-  const std::size_t green = sun::green_band(table.bands_nm);
+  const std::size_t green = table.green_band();
   for (const double elevation_deg : {30.0, 5.0, 0.5, -0.3}) {
     const double e = elevation_deg * kDeg;
     const sun::SunDirectionalLight light = sun::sun_directional_light(table, bands, e, kAzimuth);

@@ -57,7 +57,7 @@ void run(const Options& o) {
     GpuTimer timer(*ctx);
     sun::SunFrame frame{camera.gpu(), elevation, glm::radians(270.0), 3.0};
     dome_cells = sun::visible_dome_grid(frame.camera, frame.sun_azimuth, elevation,
-                                        table.sea_horizon[sun::green_band(table.bands_nm)],
+                                        table.sea_horizon[table.green_band()],
                                         int(sky::kSkyTextureWidth), int(sky::kSkyTextureHeight)).cells();
     frame.sky_shading = o.sky == "dome" ? sun::SkyShading::dome
                       : o.sky == "per-pixel" ? sun::SkyShading::per_pixel : sun::SkyShading::automatic;

@@ -93,6 +93,11 @@ struct MORGANA_API RefractionTable {
   const TableSample& sample(std::size_t band, int texel) const {
     return samples[band * static_cast<std::size_t>(axis.columns) + static_cast<std::size_t>(texel)];
   }
+  // The band whose wavelength is nearest `nm` (the first of equals).
+  std::size_t nearest_band(double nm) const;
+  // The band nearest 549 nm (the green band): its sea horizon is where the picture's sea meets the sky, for the
+  // sun pass's mask and the ocean's grid alike.
+  std::size_t green_band() const { return nearest_band(549.0); }
   // Interpolated sample at an apparent altitude (the shader's lookup; Bennett above the switch).
   TableSample lookup(std::size_t band, double apparent_altitude) const;
   // Apparent-altitude intervals (rad) whose rays escape with a true altitude in [true_lo, true_hi]; the sun pass

@@ -36,7 +36,5 @@ struct MORGANA_API SunBand {
 // Throws InputError for a bad turbidity or band list.
 MORGANA_API std::vector<SunBand> sun_bands(const std::vector<double>& table_bands_nm, double turbidity);
 
-// Index of the table band closest to 549 nm (the green band: its sea horizon is the ocean's mask).
-MORGANA_API std::size_t green_band(const std::vector<double>& table_bands_nm);
 
 }  // namespace morgana::sun
