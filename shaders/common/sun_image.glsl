@@ -58,8 +58,10 @@ real sun_band_spread(IN(vec4) lower, IN(vec4) ray, IN(vec4) upper) {
 }
 
 // The integral from -inf to t of the cumulative triangular distribution of half-width s >= 0 about 0 (the hat's
-// weights over an edge's positions); t itself past s, max(t, 0) for s = 0.
+// weights over an edge's positions); t itself past s, max(t, 0) for s = 0. It differs from max(t, 0) by at most
+// s / 6: below 1e-12 rad (whose square float still holds, flushing no denominator to 0) that is taken.
 real sun_edge_integral(real t, real s) {
+  if (s < 1e-12) return max(t, 0.0);
   if (t >= s) return t;
   if (t <= -s) return 0.0;
   if (t <= 0.0) return (t + s) * (t + s) * (t + s) / (6.0 * s * s);
