@@ -134,7 +134,9 @@ PreparedScene prepare(const Scene& s, const PreparedScene* previous) {
   const bool same_sea = previous && previous->wave_spectrum.kind == spectrum.kind &&
                         previous->wave_spectrum.wind_speed_mps == spectrum.wind_speed_mps &&
                         previous->wave_spectrum.fetch_km == spectrum.fetch_km;
-  prepared.lowest_eye_height_m = same_sea ? previous->lowest_eye_height_m : lowest_eye_height_m(s.ocean);
+  prepared.significant_wave_height_m =
+      same_sea ? previous->significant_wave_height_m : significant_wave_height_m(s.ocean);
+  prepared.lowest_eye_height_m = 0.5 * prepared.significant_wave_height_m;
   prepared.wave_spectrum = spectrum;
   require_eye_above_waves(prepared, s.camera.height_m, "camera.height_m");
   prepared.pre_exposure = frame_pre_exposure(s);
@@ -238,7 +240,7 @@ SceneImages build_scene(graph::Graph& g, Executor& executor, FrameModules& m, co
     surface.grid_cell_px = scene.ocean.grid_cell_px;
     surface.per_pixel_shading = scene.ocean.shading == "pixel";
     surface.sky_taps = scene.ocean.sky_taps;
-    surface.wave_height_m = 2.0 * prepared.lowest_eye_height_m;  // Hs
+    surface.wave_height_m = prepared.significant_wave_height_m;
     surface.depth_holds_host_geometry = images.host_geometry;
     double resolved_mss = 0.0;
     for (const ocean::SlopeVariance& cascade : waves.resolved_slope_variance) resolved_mss += cascade.total();

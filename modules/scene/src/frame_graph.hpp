@@ -47,6 +47,7 @@ struct PreparedScene {
   atmosphere::Profile profile;
   atmosphere::TableSettings table_settings;  // all but the observer height
   ocean::SpectrumParams wave_spectrum;       // the sea's (0 m/s with no ocean)
+  double significant_wave_height_m = 0.0;    // Hs: the grid reaches below the screen by what a crest can rise
   double lowest_eye_height_m = 0.0;          // Hs/2: eyes lower are among the crests (refused)
   // The factor the frame's radiance is written to the HDR target with (Renderer::pre_exposure): 1, or less when the
   // sun's disc would come within a factor 2 of RGBA16F's largest value (65504), so that it never clips.

@@ -17,10 +17,12 @@ ocean::SpectrumParams wave_spectrum(const Ocean& o) {
   return p;
 }
 
-double lowest_eye_height_m(const Ocean& sea) {
+double significant_wave_height_m(const Ocean& sea) {
   if (!sea.enabled || sea.wind_speed_mps == 0.0) return 0.0;
-  return 0.5 * ocean::Spectrum(wave_spectrum(sea)).significant_wave_height_m();
+  return ocean::Spectrum(wave_spectrum(sea)).significant_wave_height_m();
 }
+
+double lowest_eye_height_m(const Ocean& sea) { return 0.5 * significant_wave_height_m(sea); }
 
 std::string eye_among_the_crests(double eye_height_m, double lowest_m, double wind_speed_mps) {
   if (eye_height_m >= lowest_m) return {};
