@@ -2,11 +2,14 @@
 #extension GL_GOOGLE_include_directive : require
 // Pass "tonemap" (fragment stage): full-screen triangle into the host's target as colour attachment. Exposure
 // from the state buffer, the operator, sRGB encoding in the shader unless the target format encodes (or, for an
-// HDR display, the scRGB or PQ signal without a tone curve), optional dither. Non-finite HDR pixels are counted here, exactly, by an atomic add that only they execute, and written
-// black (magenta in debug mode).
-// The operator, upscale, shader-encodes and dither choices are specialization constants, fixed when the pipeline
-// is created, because lavapipe evaluates both sides of branches on uniform values (measured: the
-// run-time-switched shader was about twice as slow; docs/lavapipe.md). The driver folds them like #defines.
+// HDR display, the scRGB or PQ signal without a tone curve), optional dither. Non-finite HDR pixels are counted
+// here, exactly, by an atomic add that only they execute, and written black (magenta in debug mode).
+// The operator, upscale, shader-encodes, dither, glare and white-balance choices are specialization constants,
+// fixed when the pipeline is created, because lavapipe evaluates both sides of branches on uniform values
+// (measured: the run-time-switched shader was about twice as slow; docs/lavapipe.md). The driver folds them like
+// #defines. For the same reason a non-finite pixel is selected black at the end instead of returning early: the
+// early return left the rest of the shader running under an execution mask (measured on lavapipe: the pass cost
+// 1.35 reference passes with it and the identity white balance multiplied in, 1.1 without either).
 // kUpscale: the HDR image is smaller than the target (a render scale below 1) and is sampled bilinearly at the
 // target pixel's centre; otherwise the sizes are equal and each pixel is fetched.
 #include "common/glsl_prelude.glsl"
@@ -20,6 +23,7 @@ layout(constant_id = 2) const bool kShaderEncodes = false;  // the target format
 layout(constant_id = 3) const bool kDither = false;
 layout(constant_id = 4) const int kOutput = kOutputSdr;  // a kOutput* value
 layout(constant_id = 5) const bool kGlare = false;  // the glare chain's sum is added (glare.hpp)
+layout(constant_id = 6) const bool kWhiteBalance = false;  // pc.white_balance is not the identity
 
 layout(location = 0) in vec2 uv;  // the vertex shader's; gl_FragCoord is exact where uv is interpolated
 layout(location = 0) out vec4 color;
@@ -58,15 +62,14 @@ void main() {
   uvec2 pixel = uvec2(gl_FragCoord.xy);
   vec3 c = kUpscale ? textureLod(hdr, gl_FragCoord.xy / vec2(pc.target_width, pc.target_height), 0.0).rgb
                    : texelFetch(hdr, ivec2(pixel), 0).rgb;
-  if (!finite_rgb(c)) {
-    if (!kUpscale || centred_texel_is_nonfinite(pixel)) atomicAdd(state.nonfinite_pixels, 1u);
-    color = (pc.flags & kDebugNonfinite) != 0u ? vec4(1.0, 0.0, 1.0, 1.0) : vec4(0.0, 0.0, 0.0, 1.0);
-    return;
-  }
+  bool nonfinite = !finite_rgb(c);
+  if (nonfinite && (!kUpscale || centred_texel_is_nonfinite(pixel))) atomicAdd(state.nonfinite_pixels, 1u);
+  c = nonfinite ? vec3(0.0) : c;
   HableCurve curve = HableCurve(pc.shoulder_strength, pc.linear_strength, pc.linear_angle, pc.toe_strength,
                                 pc.toe_numerator, pc.toe_denominator, pc.linear_white);
   if (kGlare) c = pc.glare_kept * c + glare_bilinear(glare, gl_FragCoord.xy / vec2(pc.target_width, pc.target_height));
-  vec3 exposed = pc.white_balance * (c * state.exposure_scale);
+  vec3 exposed = c * state.exposure_scale;
+  if (kWhiteBalance) exposed = pc.white_balance * exposed;
   vec3 result;
   if (kOutput == kOutputSdr) {
     result = apply_operator(kOperator, exposed, curve);
@@ -80,5 +83,6 @@ void main() {
     result = clamp(result + vec3(triangular_dither(pixel.x, pixel.y) / pc.dither_levels), vec3(0.0), vec3(1.0));
     if (kOutput == kOutputSdr && !kShaderEncodes) result = srgb_eotf3(result);
   }
-  color = vec4(result, 1.0);
+  vec4 nonfinite_colour = (pc.flags & kDebugNonfinite) != 0u ? vec4(1.0, 0.0, 1.0, 1.0) : vec4(0.0, 0.0, 0.0, 1.0);
+  color = nonfinite ? nonfinite_colour : vec4(result, 1.0);
 }

@@ -65,22 +65,20 @@ Tonemapper::~Tonemapper() {
   destroy(ctx_, glare_down_);
 }
 
-const Pipeline& Tonemapper::display_pipeline(VkFormat format, Operator op, Output output, bool upscale, bool dither,
-                                             bool glare) {
+const Pipeline& Tonemapper::display_pipeline(const DisplayVariant& v) {
   for (const DisplayPipeline& d : display_)
-    if (d.format == format && d.op == op && d.output == output && d.upscale == upscale && d.dither == dither &&
-        d.glare == glare)
-      return d.pipeline;
+    if (d.variant == v) return d.pipeline;
   GraphicsPipelineInfo info;
   info.vertex = spirv(morgana_spirv_fullscreen_vert);
   info.fragment = spirv(morgana_spirv_tonemap_display_frag);
-  // tonemap_display.frag's constant_ids: operator, upscale, shader encodes, dither, output, glare.
-  const uint32_t constants[] = {uint32_t(op), upscale, !hardware_encodes_srgb(format), dither, uint32_t(output), glare};
+  // tonemap_display.frag's constant_ids: operator, upscale, shader encodes, dither, output, glare, white balance.
+  const uint32_t constants[] = {uint32_t(v.op), v.upscale, !hardware_encodes_srgb(v.format), v.dither,
+                                uint32_t(v.output), v.glare, v.white_balance};
   info.constants = constants;
   info.bindings = kDisplayBindings;
   info.push_constant_bytes = sizeof(gpu::DisplayPush);
-  info.color_format = format;
-  display_.push_back({format, op, output, upscale, dither, glare, create_graphics_pipeline(ctx_, info)});
+  info.color_format = v.format;
+  display_.push_back({v, create_graphics_pipeline(ctx_, info)});
   return display_.back().pipeline;
 }
 
@@ -221,6 +219,7 @@ ImageHandle Tonemapper::add_tonemap_pass(Graph& graph, ImageHandle hdr, ImageHan
                               float(kernel.kept)};
   const Operator op = settings.op;
   const Output output = settings.output;
+  const bool white_balance = settings.white_balance != glm::dmat3(1.0);
   graph.add_pass(
       "tonemap", PassKind::Graphics,
       [&](PassBuilder& b) {
@@ -230,7 +229,8 @@ ImageHandle Tonemapper::add_tonemap_pass(Graph& graph, ImageHandle hdr, ImageHan
         state = b.write(state, Use::GraphicsStorage);  // the non-finite count
         target = b.write(target, Use::ColorAttachment);
       },
-      [this, hdr, target, state, push, op, output, glare, glare_sum, dither = settings.dither](const PassContext& pc) {
+      [this, hdr, target, state, push, op, output, glare, glare_sum, white_balance,
+       dither = settings.dither](const PassContext& pc) {
         const ImageRef& source = image(pc, hdr);
         const ImageRef& destination = image(pc, target);
         require_output_format(output, destination.format);
@@ -247,7 +247,7 @@ ImageHandle Tonemapper::add_tonemap_pass(Graph& graph, ImageHandle hdr, ImageHan
         const bool dithered = dither && p.dither_levels > 0.0f;
         VkCommandBuffer cmd = recording(pc).cmd;
         begin_rendering(cmd, destination, nullptr);
-        bind(cmd, display_pipeline(destination.format, op, output, upscale, dithered, glare),
+        bind(cmd, display_pipeline({destination.format, op, output, upscale, dithered, glare, white_balance}),
              {Descriptor::sampled_image(source.view, upscale ? linear_ : nearest_),
               Descriptor::storage_buffer(buffer(pc, state)),
               Descriptor::sampled_image(glare ? image(pc, glare_sum).view : source.view, nearest_)},

@@ -66,8 +66,19 @@ class MORGANA_API Tonemapper : NonCopyable {
   Stats stats() const;
 
  private:
-  // One per target format, operator, upscale and dither flag, created on first use.
-  const Pipeline& display_pipeline(VkFormat format, Operator op, Output output, bool upscale, bool dither, bool glare);
+  // The display pass's specialization (tonemap_display.frag's constant_ids): one pipeline per variant, created
+  // on first use.
+  struct DisplayVariant {
+    VkFormat format;
+    Operator op;
+    Output output;
+    bool upscale;
+    bool dither;
+    bool glare;
+    bool white_balance;  // the matrix is not the identity
+    bool operator==(const DisplayVariant&) const = default;
+  };
+  const Pipeline& display_pipeline(const DisplayVariant& variant);
   // The glare chain (glare.hpp) of `hdr`; returns its sum at half size.
   graph::ImageHandle add_glare_passes(graph::Graph& graph, graph::ImageHandle hdr, const GlareKernel& kernel);
 
@@ -76,12 +87,7 @@ class MORGANA_API Tonemapper : NonCopyable {
   Pipeline expose_;
   Pipeline glare_down_, glare_up_;
   struct DisplayPipeline {
-    VkFormat format;
-    Operator op;
-    Output output;
-    bool upscale;
-    bool dither;
-    bool glare;
+    DisplayVariant variant;
     Pipeline pipeline;
   };
   std::vector<DisplayPipeline> display_;
