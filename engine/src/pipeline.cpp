@@ -37,18 +37,36 @@ void create_layout(Context& ctx, Pipeline& p, std::span<const VkDescriptorType> 
   layout.pPushConstantRanges = &range;
   VK_CHECK(vkCreatePipelineLayout(ctx.device(), &layout, ctx.allocator(), &p.layout));
 }
+// constant_id i of a stage takes constants[i], 32 bits each; get() is null without constants.
+class Specialization {
+ public:
+  explicit Specialization(std::span<const uint32_t> constants) {
+    for (uint32_t i = 0; i < constants.size(); ++i)
+      entries_.push_back({i, uint32_t(i * sizeof(uint32_t)), sizeof(uint32_t)});
+    info_ = {uint32_t(entries_.size()), entries_.data(), constants.size_bytes(), constants.data()};
+  }
+  Specialization(const Specialization&) = delete;
+  Specialization& operator=(const Specialization&) = delete;
+  const VkSpecializationInfo* get() const { return entries_.empty() ? nullptr : &info_; }
+
+ private:
+  std::vector<VkSpecializationMapEntry> entries_;
+  VkSpecializationInfo info_{};
+};
 }  // namespace
 
 Pipeline create_compute_pipeline(Context& ctx, std::span<const uint32_t> spirv,
-                                 std::span<const VkDescriptorType> bindings, uint32_t push_constant_bytes) {
+                                 std::span<const VkDescriptorType> bindings, uint32_t push_constant_bytes,
+                                 std::span<const uint32_t> constants) {
   Pipeline p;
   p.bind_point = VK_PIPELINE_BIND_POINT_COMPUTE;
   p.stages = VK_SHADER_STAGE_COMPUTE_BIT;
   create_layout(ctx, p, bindings, push_constant_bytes);
   VkShaderModule module = create_module(ctx, spirv);
   VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+  const Specialization specialization(constants);
   info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, module,
-                "main", nullptr};
+                "main", specialization.get()};
   info.layout = p.layout;
   const VkResult result = vkCreateComputePipelines(ctx.device(), ctx.pipeline_cache(), 1, &info, ctx.allocator(), &p.pipeline);
   vkDestroyShaderModule(ctx.device(), module, ctx.allocator());
@@ -63,16 +81,12 @@ Pipeline create_graphics_pipeline(Context& ctx, const GraphicsPipelineInfo& gi) 
   create_layout(ctx, p, gi.bindings, gi.push_constant_bytes);
   VkShaderModule vs = create_module(ctx, gi.vertex);
   VkShaderModule fs = create_module(ctx, gi.fragment);
-  std::vector<VkSpecializationMapEntry> constants;
-  for (uint32_t i = 0; i < gi.constants.size(); ++i)
-    constants.push_back({i, uint32_t(i * sizeof(uint32_t)), sizeof(uint32_t)});
-  const VkSpecializationInfo specialization{uint32_t(constants.size()), constants.data(), gi.constants.size_bytes(),
-                                            gi.constants.data()};
+  const Specialization specialization(gi.constants);
   VkPipelineShaderStageCreateInfo stages[2] = {
       {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs, "main",
-       constants.empty() ? nullptr : &specialization},
+       specialization.get()},
       {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs, "main",
-       constants.empty() ? nullptr : &specialization}};
+       specialization.get()}};
   VkPipelineVertexInputStateCreateInfo vertex_input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
   VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
   assembly.topology = gi.topology;

@@ -10,5 +10,6 @@ morgana_add_module(ocean
     ${ocean_shaders}/ocean_spectrum.comp ${ocean_shaders}/ocean_fft_r8.comp ${ocean_shaders}/ocean_fft_r16.comp
     ${ocean_shaders}/ocean_surface.vert ${ocean_shaders}/ocean_surface.frag
     ${ocean_shaders}/ocean_surface_gouraud.vert ${ocean_shaders}/ocean_surface_gouraud.frag
+    ${ocean_shaders}/ocean_grid_lighting.comp
     ${PROJECT_SOURCE_DIR}/shaders/common/fullscreen.vert
   DEPENDS morgana_atmosphere morgana_sky)

@@ -10,6 +10,7 @@
 #include "morgana/engine/executor.hpp"
 #include "morgana/engine/frame_loop.hpp"
 #include "morgana/engine/vk_dispatch.hpp"
+#include "morgana/spirv/ocean_grid_lighting_comp.h"
 #include "morgana/spirv/ocean_surface_frag.h"
 #include "morgana/spirv/ocean_surface_gouraud_frag.h"
 #include "morgana/spirv/ocean_surface_gouraud_vert.h"
@@ -20,9 +21,19 @@
 namespace morgana::ocean {
 
 namespace {
+// ocean_surface_layout.glsl's: the block, the field, the sky texture, the refraction table.
 constexpr VkDescriptorType kBindings[] = {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                                           VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                                           VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER};
+// ocean_grid_lighting.comp's: those, then the lit grid it writes.
+constexpr VkDescriptorType kLightingBindings[] = {
+    VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+    VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+    VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
+// ocean_surface_gouraud.vert's: the lit grid.
+constexpr VkDescriptorType kGouraudBindings[] = {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
+constexpr std::uint32_t kLitVertexBytes = 32;  // OceanLitVertex (ocean_lit_vertex.glsl): two vec4
+constexpr std::uint32_t kLightingGroupSize = 64;  // ocean_grid_lighting.comp's local_size_x
 }  // namespace
 
 OceanSurfacePass::OceanSurfacePass(Context& ctx) : ctx_(ctx) {
@@ -33,25 +44,39 @@ OceanSurfacePass::OceanSurfacePass(Context& ctx) : ctx_(ctx) {
 void OceanSurfacePass::prepare(bool per_pixel_shading, std::uint32_t sky_taps) {
   pipeline(per_pixel_shading, false, sky_taps);
   pipeline(true, false, sky_taps);  // the underlay's
+  if (!per_pixel_shading) lighting_pipeline(sky_taps);
 }
 
 // Each shading's pipeline is made when first asked for: a sea shaded per pixel never compiles the per-vertex one,
 // a frame without the foam AOV never the ones with its attachment. The shading stage takes the sky taps as its
-// specialization constant 0 (a loop bound lavapipe unrolls; a uniform one would be re-optimised at every draw).
+// specialization constant 0 (a loop bound lavapipe unrolls; a uniform one would be re-optimised at every draw);
+// per-vertex shading is done by the lighting pass, so its draw has none.
 const Pipeline& OceanSurfacePass::pipeline(bool per_pixel_shading, bool foam_aov, std::uint32_t sky_taps) {
+  if (!per_pixel_shading) sky_taps = 0;
   Pipeline& pipeline = pipelines_[{per_pixel_shading, foam_aov, sky_taps}];
   if (pipeline.pipeline != VK_NULL_HANDLE) return pipeline;
   GraphicsPipelineInfo info;
-  info.vertex = per_pixel_shading ? spirv(morgana_spirv_ocean_surface_vert) : spirv(morgana_spirv_ocean_surface_gouraud_vert);
+  info.vertex =
+      per_pixel_shading ? spirv(morgana_spirv_ocean_surface_vert) : spirv(morgana_spirv_ocean_surface_gouraud_vert);
   info.fragment =
       per_pixel_shading ? spirv(morgana_spirv_ocean_surface_frag) : spirv(morgana_spirv_ocean_surface_gouraud_frag);
-  info.bindings = kBindings;
+  info.bindings = per_pixel_shading ? std::span<const VkDescriptorType>(kBindings)
+                                    : std::span<const VkDescriptorType>(kGouraudBindings);
   info.color_format = kSurfaceColorFormat;
   info.depth_format = kSurfaceDepthFormat;
   if (foam_aov) info.aov_format = kFoamFormat;
   const std::uint32_t constants[] = {sky_taps};
-  info.constants = constants;
+  if (per_pixel_shading) info.constants = constants;
   pipeline = create_graphics_pipeline(ctx_, info);
+  return pipeline;
+}
+
+const Pipeline& OceanSurfacePass::lighting_pipeline(std::uint32_t sky_taps) {
+  Pipeline& pipeline = lighting_pipelines_[sky_taps];
+  if (pipeline.pipeline != VK_NULL_HANDLE) return pipeline;
+  const std::uint32_t constants[] = {sky_taps};
+  pipeline = create_compute_pipeline(ctx_, spirv(morgana_spirv_ocean_grid_lighting_comp), kLightingBindings, 0,
+                                     constants);
   return pipeline;
 }
 
@@ -60,6 +85,7 @@ OceanSurfacePass::~OceanSurfacePass() {
   destroy(ctx_, table_sampler_);
   destroy(ctx_, field_sampler_);
   for (auto& [key, p] : pipelines_) destroy(ctx_, p);
+  for (auto& [key, p] : lighting_pipelines_) destroy(ctx_, p);
 }
 
 void OceanSurfacePass::ensure_indices(std::uint32_t columns, std::uint32_t rows) {
@@ -118,10 +144,40 @@ SurfaceOutputs OceanSurfacePass::add(graph::Graph& g, Executor& executor, const 
   out.triangles = index_count / 3;
   out.sea_horizon = setup.uniforms.sea_horizon;
   const graph::ImageHandle field = waves.field;
+  // Per-vertex shading: each vertex placed and shaded once, by the lighting pass, into the lit grid.
+  BufferHandle lit;
+  if (!frame.per_pixel_shading && index_count > 0) {
+    // Sized, like the index buffer, for the most rows this target's grid can have: a moving camera changes the
+    // rows drawn, not the buffer the frames reuse.
+    const std::uint32_t vertices = setup.grid.columns * setup.grid.rows;
+    const std::uint64_t lit_bytes = std::uint64_t(setup.grid.columns) * setup.max_rows * kLitVertexBytes;
+    const BufferHandle lit_grid = g.create_buffer("ocean lit grid", {lit_bytes});
+    g.add_pass(
+        "ocean grid lighting", PassKind::Compute,
+        [&](PassBuilder& b) {
+          b.read(refraction_table, Use::ComputeSampled);
+          b.read(field, Use::ComputeSampled);
+          b.read(sky_texture, Use::ComputeSampled);
+          lit = b.write(lit_grid, Use::ComputeStorage);
+        },
+        [this, u, field, sky_texture, sky_sampler, refraction_table, lit_grid, vertices,
+         lighting = &lighting_pipeline(frame.sky_taps)](const PassContext& pc) {
+          const VkCommandBuffer cmd = recording(pc).cmd;
+          const StagingSlice uniforms = ctx_.frames().stage({reinterpret_cast<const std::uint8_t*>(&u), sizeof u});
+          morgana::bind(cmd, *lighting,
+                        {Descriptor::uniform_buffer(uniforms.buffer, uniforms.offset, sizeof u),
+                         Descriptor::sampled_image(image(pc, field).view, field_sampler_),
+                         Descriptor::sampled_image(image(pc, sky_texture).view, sky_sampler),
+                         Descriptor::sampled_image(image(pc, refraction_table).view, table_sampler_),
+                         Descriptor::storage_buffer(buffer(pc, lit_grid))});
+          vkCmdDispatch(cmd, groups(vertices, kLightingGroupSize), 1, 1);
+        });
+  }
   g.add_pass(
       "ocean surface", PassKind::Graphics,
       [&](PassBuilder& b) {
         if (indices.valid()) b.read(indices, Use::IndexBuffer);
+        if (lit.valid()) b.read(lit, Use::GraphicsStorage);
         b.read(refraction_table, Use::VertexSampled);
         b.read(refraction_table, Use::FragmentSampled);
         b.read(field, Use::VertexSampled);
@@ -134,8 +190,8 @@ SurfaceOutputs OceanSurfacePass::add(graph::Graph& g, Executor& executor, const 
         out.depth = b.write(depth, Use::DepthAttachment);
         if (foam.valid()) out.foam = b.write(foam, Use::ColorAttachment);
       },
-      [this, u, underlay = setup.underlay, underlay_vertices = setup.underlay_vertices, indices, field, sky_texture,
-       sky_sampler, refraction_table, hdr_target, depth, foam, index_count,
+      [this, u, underlay = setup.underlay, underlay_vertices = setup.underlay_vertices, indices, lit, field,
+       sky_texture, sky_sampler, refraction_table, hdr_target, depth, foam, index_count,
        pipeline = &pipeline(frame.per_pixel_shading, foam.valid(), frame.sky_taps),
        underlay_pipeline = &pipeline(true, foam.valid(), frame.sky_taps),
        reversed = frame.reversed_z, load = frame.depth_holds_host_geometry](const PassContext& pc) {
@@ -161,7 +217,10 @@ SurfaceOutputs OceanSurfacePass::add(graph::Graph& g, Executor& executor, const 
                            Descriptor::sampled_image(image(pc, sky_texture).view, sky_sampler),
                            Descriptor::sampled_image(image(pc, refraction_table).view, table_sampler_)});
           };
-          bind_block(*pipeline, u);
+          if (lit.valid())
+            morgana::bind(cmd, *pipeline, {Descriptor::storage_buffer(buffer(pc, lit))});
+          else
+            bind_block(*pipeline, u);
           vkCmdBindIndexBuffer(cmd, buffer(pc, indices), 0, VK_INDEX_TYPE_UINT32);
           vkCmdDrawIndexed(cmd, index_count, 1, 0, 0, 0);
           bind_block(*underlay_pipeline, underlay);

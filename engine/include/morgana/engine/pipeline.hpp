@@ -29,9 +29,10 @@ struct Pipeline {
   PFN_vkCmdPushDescriptorSetKHR push_descriptors = nullptr;  // extension entry point, from the device
 };
 
-// Binding i of set 0 has type bindings[i].
+// Binding i of set 0 has type bindings[i]; constant_id i takes constants[i] (as GraphicsPipelineInfo::constants).
 MORGANA_API Pipeline create_compute_pipeline(Context& ctx, std::span<const uint32_t> spirv,
-                                             std::span<const VkDescriptorType> bindings, uint32_t push_constant_bytes);
+                                             std::span<const VkDescriptorType> bindings, uint32_t push_constant_bytes,
+                                             std::span<const uint32_t> constants = {});
 
 struct GraphicsPipelineInfo {
   std::span<const uint32_t> vertex;

@@ -96,11 +96,13 @@ class MORGANA_API OceanSurfacePass : NonCopyable {
 
  private:
   const Pipeline& pipeline(bool per_pixel_shading, bool foam_aov, std::uint32_t sky_taps);
+  const Pipeline& lighting_pipeline(std::uint32_t sky_taps);  // the per-vertex shading's compute pass
   void ensure_indices(std::uint32_t columns, std::uint32_t rows);
   graph::BufferHandle import_indices(graph::Graph& graph, Executor& executor);
 
   Context& ctx_;
   std::map<std::tuple<bool, bool, std::uint32_t>, Pipeline> pipelines_;  // (per-pixel, foam AOV, sky taps)
+  std::map<std::uint32_t, Pipeline> lighting_pipelines_;                   // by sky taps
   VkSampler field_sampler_ = VK_NULL_HANDLE;
   VkSampler table_sampler_ = VK_NULL_HANDLE;
   // The grid's triangles: rebuilt when the grid's columns change (a new target size), uploaded by the next frame's

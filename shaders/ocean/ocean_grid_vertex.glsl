@@ -1,41 +1,24 @@
-// The projected grid ([Zhang 2015] §3.3.1): a screen-space grid from the sea horizon down, each vertex placed where its
-// view ray meets the sea. The ray is followed through the refraction table (status `sea`, elevation at the sea),
+// The projected grid ([Zhang 2015] §3.3.1): a screen-space grid from the sea horizon down, each vertex placed where
+// its view ray meets the sea. The ray is followed through the refraction table (status `sea`, elevation at the sea),
 // not intersected with a plane, so the sea is curved and refracted like the atmosphere the sun pass sees and meets
 // the sky exactly at the table's sea horizon; vertices above it sit on the horizon. Waves shorter than the grid
 // cell fade out of the geometry (eq. 3.8) and are left to the normal (eq. 3.10) and the BRDF (eq. 3.11).
-#include "common/glsl_prelude.glsl"
-#include "common/refraction_table.glsl"
-#include "common/ocean_brdf.glsl"
-#include "common/ocean_sun_image.glsl"
-#include "common/ocean_surface.glsl"
-#include "ocean/ocean_surface_layout.glsl"
-#ifdef OCEAN_VERTEX_LIGHTING
-#include "common/hosek_wilkie.glsl"
-#include "common/sky_texture.glsl"
-#include "common/aerial_perspective.glsl"
-#include "ocean/ocean_shading.glsl"
-layout(location = 0) out vec4 out_radiance_foam;  // ocean_shade's radiance and whitecap coverage
-#else
-
-layout(location = 0) out vec2 out_sea_offset;  // the undisplaced sea point from the point under the eye (m)
-layout(location = 1) out vec3 out_view;      // unit vector from the sea point to the eye, in the sea's local frame
-layout(location = 2) out vec2 out_geometry;  // x: bending of the ray |apparent| - |elevation at sea| (rad); y: distance (m)
-#endif
+// Include after common/* and ocean/ocean_surface_layout.glsl.
 
 const float steepest = 1.5707;  // rad: a ray straight down keeps a finite tangent
-const ivec2 cell_corners[6] = ivec2[](ivec2(0, 0), ivec2(0, 1), ivec2(1, 0), ivec2(1, 0), ivec2(0, 1), ivec2(1, 1));
 
-// The grid vertex: the index buffer's for the sea; the underlay draws its coarser grid without indices, corner
-// i % 6 of cell i / 6 (the same two triangles per cell as the index buffer). Selected, not branched on.
-int grid_vertex(int columns) {
-  int cell = gl_VertexIndex / 6;
-  ivec2 corner = ivec2(cell % (columns - 1), cell / (columns - 1)) + cell_corners[gl_VertexIndex % 6];
-  return surface.underlay > 0.5 ? corner.y * columns + corner.x : gl_VertexIndex;
-}
+struct OceanGridVertex {
+  vec4 position;     // clip space
+  vec2 sea_offset;   // the undisplaced sea point from the point under the eye (m)
+  vec3 view;         // unit vector from the sea point to the eye, in the sea's local frame
+  vec2 geometry;     // x: bending of the ray |apparent| - |elevation at sea| (rad); y: distance (m)
+  vec2 horizontal;   // unit horizontal direction of the view ray
+  float cell_along;  // m: the along-view length of a grid cell on the sea
+};
 
-void main() {
+// Grid vertex `vertex` (row-major, surface.grid_size.x columns).
+OceanGridVertex ocean_grid_vertex(int vertex) {
   int columns = int(surface.grid_size.x);
-  int vertex = grid_vertex(columns);
   vec2 uv = surface.grid_origin_uv + vec2(vertex % columns, vertex / columns) * surface.grid_step_uv;
   vec3 ray = camera_ray(surface.camera, uv);
   float horizontal_length = length(ray.xy);
@@ -71,17 +54,13 @@ void main() {
   vec3 relative = position - eye;
   vec3 clip = camera_project(surface.camera, relative);
   float depth = surface.depth_projection.x * clip.z + surface.depth_projection.y;  // the host's depth convention
-  gl_Position = vec4(clip.xy, mix(depth, surface.underlay_depth * clip.z, surface.underlay), clip.z);
 
-  vec3 view = vec3(-horizontal * cos(elevation), -sin(elevation));
-  vec2 geometry = vec2(elevation - apparent, distance);
-#ifdef OCEAN_VERTEX_LIGHTING
-  // The footprint is the grid cell's: along the view and across it.
-  out_radiance_foam = ocean_shade(sea_offset, view, geometry, horizontal * cell,
-                                  vec2(horizontal.y, -horizontal.x) * distance * surface.grid_cell_angle);
-#else
-  out_sea_offset = sea_offset;
-  out_view = view;
-  out_geometry = geometry;
-#endif
+  OceanGridVertex v;
+  v.position = vec4(clip.xy, mix(depth, surface.underlay_depth * clip.z, surface.underlay), clip.z);
+  v.sea_offset = sea_offset;
+  v.view = vec3(-horizontal * cos(elevation), -sin(elevation));
+  v.geometry = vec2(elevation - apparent, distance);
+  v.horizontal = horizontal;
+  v.cell_along = cell;
+  return v;
 }
