@@ -9,7 +9,7 @@ namespace morgana::scene {
 
 QualitySettings quality_settings(Quality q) {
   switch (q) {
-    case Quality::low: return {128, 2, 10.0, "vertex", 2, "automatic"};
+    case Quality::low: return {128, 2, 10.0, "vertex", 4, "automatic"};
     case Quality::high: return {256, 4, 6.0, "pixel", 4, "automatic"};
     case Quality::reference: return {512, 4, 2.0, "pixel", 16, "per-pixel"};
   }

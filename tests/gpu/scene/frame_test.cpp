@@ -90,6 +90,25 @@ TEST_F(Frame, NoOceanMeansNoWavePasses) {
   EXPECT_TRUE(ran(renderer, "tonemap"));
 }
 
+// Per-vertex shading (low) places and shades the grid in its compute pass; per-pixel shading (high) has none, and
+// neither has one when the camera looks above the sea horizon.
+TEST_F(Frame, TheGridLightingPassRunsOnlyForPerVertexShadingOfAVisibleSea) {
+  Renderer renderer(ctx);
+  Scene s = morgana::scene::builtin_scene("default");
+  s.quality = "low";
+  render(renderer, s, 64, 36);
+  EXPECT_TRUE(ran(renderer, "ocean grid lighting"));
+  EXPECT_TRUE(ran(renderer, "ocean surface"));
+  s.quality = "high";
+  render(renderer, s, 64, 36);
+  EXPECT_FALSE(ran(renderer, "ocean grid lighting"));
+  EXPECT_TRUE(ran(renderer, "ocean surface"));
+  s.quality = "low";
+  s.camera.pitch_deg = 60.0;
+  render(renderer, s, 64, 36);
+  EXPECT_FALSE(ran(renderer, "ocean grid lighting"));
+}
+
 TEST_F(Frame, NoSunPassWhenTheSunIsBelowTheSeaHorizonInEveryBand) {
   Renderer renderer(ctx);
   Scene s = morgana::scene::builtin_scene("default");
