@@ -136,7 +136,7 @@ PreparedScene prepare(const Scene& s, const PreparedScene* previous) {
                         previous->wave_spectrum.fetch_km == spectrum.fetch_km;
   prepared.significant_wave_height_m =
       same_sea ? previous->significant_wave_height_m : significant_wave_height_m(s.ocean);
-  prepared.lowest_eye_height_m = 0.5 * prepared.significant_wave_height_m;
+  prepared.lowest_eye_height_m = lowest_eye_height_m(prepared.significant_wave_height_m);
   prepared.wave_spectrum = spectrum;
   require_eye_above_waves(prepared, s.camera.height_m, "camera.height_m");
   prepared.pre_exposure = frame_pre_exposure(s);

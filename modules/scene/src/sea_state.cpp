@@ -22,7 +22,9 @@ double significant_wave_height_m(const Ocean& sea) {
   return ocean::Spectrum(wave_spectrum(sea)).significant_wave_height_m();
 }
 
-double lowest_eye_height_m(const Ocean& sea) { return 0.5 * significant_wave_height_m(sea); }
+double lowest_eye_height_m(double significant_wave_height_m) { return 0.5 * significant_wave_height_m; }
+
+double lowest_eye_height_m(const Ocean& sea) { return lowest_eye_height_m(significant_wave_height_m(sea)); }
 
 std::string eye_among_the_crests(double eye_height_m, double lowest_m, double wind_speed_mps) {
   if (eye_height_m >= lowest_m) return {};
