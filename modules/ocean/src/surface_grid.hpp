@@ -20,6 +20,6 @@ double screen_v_at_altitude(const CameraGpu& camera, double u, double altitude);
 
 // crest_m: the most the waves raise the sea above its mean (m, >= 0), eye_height_m: the eye's above it (m, > 0).
 GridLayout grid_layout(const CameraGpu& camera, std::uint32_t width, std::uint32_t height, double cell_px,
-                       double sea_horizon, double crest_m = 0.0, double eye_height_m = 1.0);
+                       double sea_horizon, double crest_m, double eye_height_m);
 
 }  // namespace morgana::ocean::detail

@@ -139,7 +139,9 @@ SurfaceSetup surface_setup(const OceanWavesOutputs& waves, const atmosphere::Ref
   u.haze_rayleigh.w = float(glsl::HAZE_RAYLEIGH_SCALE_HEIGHT_M);
   u.haze_aerosol.w = float(glsl::HAZE_AEROSOL_SCALE_HEIGHT_M);
 
-  const GridLayout coarse = grid_layout(camera, width, height, frame.grid_cell_px * kUnderlayCellFactor, sea_horizon);
+  // The undisplaced sea: no crest rises over the grid's bottom edge.
+  const GridLayout coarse = grid_layout(camera, width, height, frame.grid_cell_px * kUnderlayCellFactor, sea_horizon,
+                                        0.0, table.settings.observer_height_m);
   setup.underlay = u;
   setup.underlay.grid_size = {float(coarse.columns), float(coarse.rows)};
   setup.underlay.grid_cell_angle = float(coarse.cell_angle);
