@@ -83,9 +83,11 @@ class MORGANA_API OceanSurfacePass : NonCopyable {
   // any profile, its row nearest 549 nm is used), loads hdr_target (RGBA16F, linear radiance in the sky model's
   // units) and clears + writes depth (kSurfaceDepthFormat, same size); with `foam` (kFoamFormat, same size) it
   // clears it and writes the whitecap coverage of every sea pixel. Its uniforms go through the staging ring.
+  // With per-vertex shading and a sea on screen, "ocean grid lighting" (compute) comes first: it reads the same
+  // images, places and shades every grid vertex into a transient buffer, and the draw reads that.
   // Throws InputError for frame values out of range or a camera height that is not the table's observer height.
-  // Makes the pipelines a shading draws with (its own and the per-pixel underlay's) ahead of the first add() that
-  // uses them (add() makes them otherwise).
+  // Makes the pipelines a shading draws with (its own, the per-pixel underlay's, and the lighting pass's) ahead of
+  // the first add() that uses them (add() makes them otherwise).
   void prepare(bool per_pixel_shading, std::uint32_t sky_taps = 1);
 
   SurfaceOutputs add(graph::Graph& graph, Executor& executor, const OceanWavesOutputs& waves,
