@@ -171,7 +171,7 @@ Descriptor Descriptor::sampled_image(VkImageView view, VkSampler sampler, VkImag
   return {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, {}, {sampler, view, layout}};
 }
 
-void bind(VkCommandBuffer cmd, const Pipeline& p, std::initializer_list<Descriptor> descriptors,
+void bind(VkCommandBuffer cmd, const Pipeline& p, std::span<const Descriptor> descriptors,
           const void* push_constants, uint32_t push_constant_bytes) {
   vkCmdBindPipeline(cmd, p.bind_point, p.pipeline);
   std::vector<VkWriteDescriptorSet> writes;

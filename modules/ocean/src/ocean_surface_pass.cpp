@@ -34,6 +34,25 @@ constexpr VkDescriptorType kLightingBindings[] = {
 constexpr VkDescriptorType kGouraudBindings[] = {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
 constexpr std::uint32_t kLitVertexBytes = 32;  // OceanLitVertex (ocean_lit_vertex.glsl): two vec4
 constexpr std::uint32_t kLightingGroupSize = 64;  // ocean_grid_lighting.comp's local_size_x
+
+// What ocean_surface_layout.glsl reads.
+struct SurfaceInputs {
+  graph::ImageHandle field, sky_texture, refraction_table;
+  VkSampler field_sampler, sky_sampler, table_sampler;
+};
+
+// Binds `pipeline` with `block` (staged in the frame's ring) and the inputs as bindings 0-3, and `lit`, when given,
+// as binding 4 (the lighting pass's output).
+void bind_surface(VkCommandBuffer cmd, FrameLoop& frames, const Pipeline& pipeline, const graph::PassContext& pc,
+                  const detail::SurfaceUniforms& block, const SurfaceInputs& in, VkBuffer lit = VK_NULL_HANDLE) {
+  const StagingSlice uniforms = frames.stage({reinterpret_cast<const std::uint8_t*>(&block), sizeof block});
+  const Descriptor descriptors[] = {Descriptor::uniform_buffer(uniforms.buffer, uniforms.offset, sizeof block),
+                                    Descriptor::sampled_image(image(pc, in.field).view, in.field_sampler),
+                                    Descriptor::sampled_image(image(pc, in.sky_texture).view, in.sky_sampler),
+                                    Descriptor::sampled_image(image(pc, in.refraction_table).view, in.table_sampler),
+                                    Descriptor::storage_buffer(lit)};
+  morgana::bind(cmd, pipeline, std::span<const Descriptor>(descriptors, lit != VK_NULL_HANDLE ? 5 : 4));
+}
 }  // namespace
 
 OceanSurfacePass::OceanSurfacePass(Context& ctx) : ctx_(ctx) {
@@ -144,6 +163,7 @@ SurfaceOutputs OceanSurfacePass::add(graph::Graph& g, Executor& executor, const 
   out.triangles = index_count / 3;
   out.sea_horizon = setup.uniforms.sea_horizon;
   const graph::ImageHandle field = waves.field;
+  const SurfaceInputs inputs{field, sky_texture, refraction_table, field_sampler_, sky_sampler, table_sampler_};
   // Per-vertex shading: each vertex placed and shaded once, by the lighting pass, into the lit grid.
   BufferHandle lit;
   if (!frame.per_pixel_shading && index_count > 0) {
@@ -160,16 +180,9 @@ SurfaceOutputs OceanSurfacePass::add(graph::Graph& g, Executor& executor, const 
           b.read(sky_texture, Use::ComputeSampled);
           lit = b.write(lit_grid, Use::ComputeStorage);
         },
-        [this, u, field, sky_texture, sky_sampler, refraction_table, lit_grid, vertices,
-         lighting = &lighting_pipeline(frame.sky_taps)](const PassContext& pc) {
+        [this, u, inputs, lit_grid, vertices, lighting = &lighting_pipeline(frame.sky_taps)](const PassContext& pc) {
           const VkCommandBuffer cmd = recording(pc).cmd;
-          const StagingSlice uniforms = ctx_.frames().stage({reinterpret_cast<const std::uint8_t*>(&u), sizeof u});
-          morgana::bind(cmd, *lighting,
-                        {Descriptor::uniform_buffer(uniforms.buffer, uniforms.offset, sizeof u),
-                         Descriptor::sampled_image(image(pc, field).view, field_sampler_),
-                         Descriptor::sampled_image(image(pc, sky_texture).view, sky_sampler),
-                         Descriptor::sampled_image(image(pc, refraction_table).view, table_sampler_),
-                         Descriptor::storage_buffer(buffer(pc, lit_grid))});
+          bind_surface(cmd, ctx_.frames(), *lighting, pc, u, inputs, buffer(pc, lit_grid));
           vkCmdDispatch(cmd, groups(vertices, kLightingGroupSize), 1, 1);
         });
   }
@@ -190,8 +203,8 @@ SurfaceOutputs OceanSurfacePass::add(graph::Graph& g, Executor& executor, const 
         out.depth = b.write(depth, Use::DepthAttachment);
         if (foam.valid()) out.foam = b.write(foam, Use::ColorAttachment);
       },
-      [this, u, underlay = setup.underlay, underlay_vertices = setup.underlay_vertices, indices, lit, field,
-       sky_texture, sky_sampler, refraction_table, hdr_target, depth, foam, index_count,
+      [this, u, underlay = setup.underlay, underlay_vertices = setup.underlay_vertices, indices, lit, inputs,
+       hdr_target, depth, foam, index_count,
        pipeline = &pipeline(frame.per_pixel_shading, foam.valid(), frame.sky_taps),
        underlay_pipeline = &pipeline(true, foam.valid(), frame.sky_taps),
        reversed = frame.reversed_z, load = frame.depth_holds_host_geometry](const PassContext& pc) {
@@ -208,22 +221,13 @@ SurfaceOutputs OceanSurfacePass::add(graph::Graph& g, Executor& executor, const 
           // fragments fail the early depth test unshaded: it costs its few vertices and the holes' pixels.
           // Host-written ring memory is read directly as each draw's uniform block.
           vkCmdSetDepthCompareOp(cmd, reversed ? VK_COMPARE_OP_GREATER : VK_COMPARE_OP_LESS);
-          FrameLoop& frames = ctx_.frames();
-          const auto bind_block = [&](const Pipeline& draw_pipeline, const detail::SurfaceUniforms& block) {
-            const StagingSlice uniforms = frames.stage({reinterpret_cast<const std::uint8_t*>(&block), sizeof block});
-            morgana::bind(cmd, draw_pipeline,
-                          {Descriptor::uniform_buffer(uniforms.buffer, uniforms.offset, sizeof block),
-                           Descriptor::sampled_image(image(pc, field).view, field_sampler_),
-                           Descriptor::sampled_image(image(pc, sky_texture).view, sky_sampler),
-                           Descriptor::sampled_image(image(pc, refraction_table).view, table_sampler_)});
-          };
           if (lit.valid())
             morgana::bind(cmd, *pipeline, {Descriptor::storage_buffer(buffer(pc, lit))});
           else
-            bind_block(*pipeline, u);
+            bind_surface(cmd, ctx_.frames(), *pipeline, pc, u, inputs);
           vkCmdBindIndexBuffer(cmd, buffer(pc, indices), 0, VK_INDEX_TYPE_UINT32);
           vkCmdDrawIndexed(cmd, index_count, 1, 0, 0, 0);
-          bind_block(*underlay_pipeline, underlay);
+          bind_surface(cmd, ctx_.frames(), *underlay_pipeline, pc, underlay, inputs);
           vkCmdDraw(cmd, underlay_vertices, 1, 0, 0);
         }
         vkCmdEndRendering(cmd);

@@ -68,8 +68,13 @@ struct MORGANA_API Descriptor {
 };
 
 // Binds the pipeline, pushes descriptors (binding i = descriptors[i]) and push constants.
-MORGANA_API void bind(VkCommandBuffer cmd, const Pipeline& pipeline, std::initializer_list<Descriptor> descriptors,
+MORGANA_API void bind(VkCommandBuffer cmd, const Pipeline& pipeline, std::span<const Descriptor> descriptors,
                       const void* push_constants = nullptr, uint32_t push_constant_bytes = 0);
+inline void bind(VkCommandBuffer cmd, const Pipeline& pipeline, std::initializer_list<Descriptor> descriptors,
+                 const void* push_constants = nullptr, uint32_t push_constant_bytes = 0) {
+  bind(cmd, pipeline, std::span<const Descriptor>(descriptors.begin(), descriptors.size()), push_constants,
+       push_constant_bytes);
+}
 
 // Number of workgroups to cover `items` with groups of `group_size`.
 constexpr uint32_t groups(uint32_t items, uint32_t group_size) { return (items + group_size - 1) / group_size; }

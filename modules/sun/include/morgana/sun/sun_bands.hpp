@@ -36,5 +36,4 @@ struct MORGANA_API SunBand {
 // Throws InputError for a bad turbidity or band list.
 MORGANA_API std::vector<SunBand> sun_bands(const std::vector<double>& table_bands_nm, double turbidity);
 
-
 }  // namespace morgana::sun
